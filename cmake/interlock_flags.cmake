@@ -1,0 +1,17 @@
+# Warnings and sanitizers for our own targets only (dependencies are system includes).
+function(interlock_target_flags tgt)
+  target_compile_options(${tgt} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+    -Woverloaded-virtual -Wimplicit-fallthrough -Wcast-qual -Wformat=2)
+  if(INTERLOCK_WERROR)
+    target_compile_options(${tgt} PRIVATE -Werror)
+  endif()
+  if(INTERLOCK_SANITIZE)
+    set(san "${INTERLOCK_SANITIZE}")
+    get_target_property(is_cgal ${tgt} INTERLOCK_CGAL)
+    if(is_cgal)
+      set(san "address")  # UBSan triples the CGAL compile time (STYLE.md 4.2)
+    endif()
+    target_compile_options(${tgt} PRIVATE -fsanitize=${san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${tgt} PUBLIC -fsanitize=${INTERLOCK_SANITIZE})
+  endif()
+endfunction()

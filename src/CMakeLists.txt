@@ -1,0 +1,32 @@
+# CGAL lives only here (src/cgal), behind a CGAL-free header.
+add_library(interlock_cgal STATIC cgal/mesh_repair.cpp)
+set_target_properties(interlock_cgal PROPERTIES INTERLOCK_CGAL TRUE)
+target_include_directories(interlock_cgal PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(interlock_cgal PRIVATE CGAL::CGAL)
+# Exact kernels crawl without optimisation; keep this target at -O2 in every build type.
+target_compile_options(interlock_cgal PRIVATE -O2)
+interlock_target_flags(interlock_cgal)
+
+# OpenMesh and tinygltf live only here (src/io).
+add_library(interlock_io STATIC io/openmesh_reader.cpp io/gltf_reader.cpp io/read_mesh_file.cpp
+  io/format_precheck.cpp)
+target_include_directories(interlock_io PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(interlock_io PRIVATE OpenMeshCore TinyGLTF::TinyGLTF)
+interlock_target_flags(interlock_io)
+
+add_library(interlock_core STATIC
+  mesh.cpp
+  detail/mesh_topology.cpp
+  detail/weld_vertices.cpp
+  stages/load_mesh.cpp
+  stages/mesh_report_json.cpp)
+target_include_directories(interlock_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(interlock_core PUBLIC Threads::Threads
+  PRIVATE interlock_io interlock_cgal nlohmann_json::nlohmann_json)
+interlock_target_flags(interlock_core)
+
+add_executable(interlock cli/main.cpp cli/parse_args.cpp cli/help_text.cpp cli/print_report.cpp)
+target_link_libraries(interlock PRIVATE interlock_core CLI11::CLI11)
+interlock_target_flags(interlock)
+install(TARGETS interlock RUNTIME DESTINATION bin)
+target_compile_definitions(interlock PRIVATE INTERLOCK_VERSION="${PROJECT_VERSION}")

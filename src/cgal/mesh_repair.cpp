@@ -1,0 +1,124 @@
+// mesh_repair.cpp — self-intersection detection and local repair with CGAL 5.5.
+#include "cgal/mesh_repair.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <tuple>
+
+namespace interlock::cgal {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+bool to_surface_mesh(const TriMesh& in, Mesh& out) {
+  out.reserve(static_cast<Mesh::size_type>(in.vertices.size()),
+              static_cast<Mesh::size_type>(3 * in.triangles.size() / 2),
+              static_cast<Mesh::size_type>(in.triangles.size()));
+  std::vector<Mesh::Vertex_index> vs;
+  vs.reserve(in.vertices.size());
+  for (const Vec3& p : in.vertices) vs.push_back(out.add_vertex(Point(p.x, p.y, p.z)));
+  for (const auto& t : in.triangles) {
+    auto f = out.add_face(vs[static_cast<size_t>(t[0])], vs[static_cast<size_t>(t[1])],
+                          vs[static_cast<size_t>(t[2])]);
+    if (f == Mesh::null_face()) return false;
+  }
+  return true;
+}
+
+TriMesh from_surface_mesh(const Mesh& m) {
+  TriMesh out;
+  std::map<Mesh::Vertex_index, int32_t> index;
+  for (auto v : m.vertices()) {
+    index[v] = static_cast<int32_t>(out.vertices.size());
+    const Point& p = m.point(v);
+    out.vertices.push_back({p.x(), p.y(), p.z()});
+  }
+  for (auto f : m.faces()) {
+    std::array<int32_t, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      if (k < 3) t[static_cast<size_t>(k)] = index[v];
+      ++k;
+    }
+    if (k == 3) out.triangles.push_back(t);
+  }
+  return out;
+}
+
+using FaceKey = std::array<std::tuple<double, double, double>, 3>;
+
+std::vector<FaceKey> face_keys(const TriMesh& m) {
+  std::vector<FaceKey> keys;
+  keys.reserve(m.triangles.size());
+  for (const auto& t : m.triangles) {
+    FaceKey k;
+    for (size_t c = 0; c < 3; ++c) {
+      const Vec3& p = m.vertices[static_cast<size_t>(t[c])];
+      k[c] = {p.x, p.y, p.z};
+    }
+    std::sort(k.begin(), k.end());
+    keys.push_back(k);
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+}  // namespace
+
+Result<SelfIntersections> find_self_intersections(const TriMesh& mesh) {
+  Mesh m;
+  if (!to_surface_mesh(mesh, m))
+    return make_error(ErrorCode::Internal, "self-intersection check needs a manifold mesh");
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  try {
+    PMP::self_intersections(faces(m), m, std::back_inserter(pairs));
+  } catch (const std::exception& e) {
+    return make_error(ErrorCode::GeometryFailure, std::string("self-intersection check failed: ") + e.what());
+  }
+  SelfIntersections out;
+  out.pairs = static_cast<int64_t>(pairs.size());
+  for (const auto& [a, b] : pairs) {
+    out.faces.push_back(static_cast<int32_t>(a.idx()));
+    out.faces.push_back(static_cast<int32_t>(b.idx()));
+  }
+  std::sort(out.faces.begin(), out.faces.end());
+  out.faces.erase(std::unique(out.faces.begin(), out.faces.end()), out.faces.end());
+  return out;
+}
+
+Result<RepairedMesh> repair_self_intersections(const TriMesh& mesh) {
+  Mesh m;
+  if (!to_surface_mesh(mesh, m))
+    return make_error(ErrorCode::Internal, "self-intersection repair needs a manifold mesh");
+  bool fixed = false;
+  try {
+    fixed = PMP::experimental::remove_self_intersections(m, CGAL::parameters::preserve_genus(true));
+  } catch (const std::exception& e) {
+    return make_error(ErrorCode::InvalidInput, std::string("repair failed: ") + e.what());
+  }
+  if (!fixed || !CGAL::is_closed(m) || !m.is_valid(false) || PMP::does_self_intersect(m))
+    return make_error(ErrorCode::InvalidInput, "repair failed: the patched surface is not a clean closed solid");
+  m.collect_garbage();
+  RepairedMesh out;
+  out.mesh = from_surface_mesh(m);
+  // What changed: faces (as position triples) in one mesh and not the other.
+  const auto before = face_keys(mesh), after = face_keys(out.mesh);
+  std::vector<FaceKey> diff;
+  std::set_difference(before.begin(), before.end(), after.begin(), after.end(), std::back_inserter(diff));
+  out.faces_removed = static_cast<int64_t>(diff.size());
+  diff.clear();
+  std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(diff));
+  out.faces_added = static_cast<int64_t>(diff.size());
+  return out;
+}
+
+}  // namespace interlock::cgal

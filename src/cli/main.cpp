@@ -1,0 +1,60 @@
+// main.cpp — parse, run, print, map errors to exit codes. No algorithm lives here.
+#include <cstdio>
+#include <iostream>
+
+#include "cli/parse_args.h"
+#include "cli/print_report.h"
+#include "interlock/load_mesh.h"
+#include "interlock/mesh_report_json.h"
+
+namespace interlock {
+void detail_assert_fail(const char* file, int line, const char* cond, const char* msg) {
+  std::fprintf(stderr, "internal error: %s:%d: assertion '%s' failed: %s\n", file, line, cond, msg);
+  std::abort();
+}
+}  // namespace interlock
+
+namespace {
+
+int run(int argc, char** argv) {
+  using namespace interlock;
+  auto parsed = cli::parse_args(argc, argv);
+  if (!parsed) {
+    std::cerr << "error: " << parsed.error().message << "\n";
+    return exit_code(parsed.error().code);
+  }
+  const cli::CliOptions& opts = parsed.value();
+  if (opts.help) {
+    std::cout << cli::help_text();
+    return 0;
+  }
+  if (opts.version) {
+    std::cout << "interlock " << INTERLOCK_VERSION << "\n";
+    return 0;
+  }
+  MeshCheck check = check_mesh_file(opts.input, opts.load);
+  if (!opts.quiet)
+    for (const std::string& w : check.report.warnings)
+      std::cerr << "warning: " << check.report.path << ": " << w << "\n";
+  if (opts.json) std::cout << mesh_report_json(check.report) << "\n";
+  else cli::print_mesh_report(std::cout, check.report);
+  if (check.error) {
+    std::cerr << "error: " << check.error->message << "\n";
+    return exit_code(check.error->code);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return 5;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 5;
+  }
+}

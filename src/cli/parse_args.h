@@ -1,0 +1,31 @@
+// parse_args.h — command line to options; the only place that knows the flag spellings.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "interlock/load_mesh.h"
+#include "interlock/result.h"
+
+namespace interlock::cli {
+
+struct CliOptions {
+  bool help = false;
+  bool version = false;
+  bool check = false;  ///< load, validate, print the input report, stop
+  bool json = false;   ///< report as JSON on stdout
+  bool quiet = false;  ///< no warnings or progress on stderr
+  std::string input;
+  LoadOptions load;
+};
+
+/// Parses argv; unknown options and bad values are ErrorCode::InvalidArgument.
+Result<CliOptions> parse_args(int argc, const char* const* argv);
+
+/// The man-page style text printed by --help.
+const char* help_text();
+
+/// Every long option the parser accepts (tests check that --help documents each one).
+std::vector<std::string> long_option_names();
+
+}  // namespace interlock::cli
