@@ -25,8 +25,13 @@ target_link_libraries(interlock_core PUBLIC Threads::Threads
   PRIVATE interlock_io interlock_cgal nlohmann_json::nlohmann_json)
 interlock_target_flags(interlock_core)
 
-add_executable(interlock cli/main.cpp cli/parse_args.cpp cli/help_text.cpp cli/print_report.cpp)
-target_link_libraries(interlock PRIVATE interlock_core CLI11::CLI11)
+add_library(interlock_cli STATIC cli/parse_args.cpp cli/help_text.cpp cli/print_report.cpp)
+target_include_directories(interlock_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(interlock_cli PUBLIC interlock_core PRIVATE CLI11::CLI11)
+interlock_target_flags(interlock_cli)
+
+add_executable(interlock cli/main.cpp)
+target_link_libraries(interlock PRIVATE interlock_cli)
 interlock_target_flags(interlock)
 install(TARGETS interlock RUNTIME DESTINATION bin)
 target_compile_definitions(interlock PRIVATE INTERLOCK_VERSION="${PROJECT_VERSION}")

@@ -1,1 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(interlock_test_support STATIC support/fixtures.cpp)
+target_include_directories(interlock_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(interlock_test_support PUBLIC interlock_core GTest::gtest)
+target_compile_definitions(interlock_test_support PUBLIC
+  INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INTERLOCK_BINARY="$<TARGET_FILE:interlock>")
+interlock_target_flags(interlock_test_support)
+
+# Unit tests: stages on constructed meshes, readers on files the tests write.
+add_executable(interlock_unit_tests
+  unit/load_mesh_test.cpp
+  unit/readers_test.cpp
+  unit/topology_test.cpp)
+target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support GTest::gtest_main)
+interlock_target_flags(interlock_unit_tests)
+gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Tests on the shared models and bad meshes (skip when ../shared is absent), and the CLI.
+add_executable(interlock_data_tests
+  data/models_test.cpp
+  cli/cli_test.cpp)
+target_link_libraries(interlock_data_tests PRIVATE interlock_test_support interlock_cli nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(interlock_data_tests interlock)
+interlock_target_flags(interlock_data_tests)
+gtest_discover_tests(interlock_data_tests PROPERTIES LABELS "data;cli" DISCOVERY_TIMEOUT 60)
+
+# Library confinement: CGAL only in src/cgal, OpenMesh and tinygltf only in src/io.
+add_test(NAME boundaries COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_boundaries ${PROJECT_SOURCE_DIR})
+set_tests_properties(boundaries PROPERTIES LABELS unit)

@@ -36,8 +36,11 @@ int run(int argc, char** argv) {
   if (!opts.quiet)
     for (const std::string& w : check.report.warnings)
       std::cerr << "warning: " << check.report.path << ": " << w << "\n";
-  if (opts.json) std::cout << mesh_report_json(check.report) << "\n";
-  else cli::print_mesh_report(std::cout, check.report);
+  // --check reports on any input; otherwise stdout carries results only on success.
+  if (opts.check || !check.error) {
+    if (opts.json) std::cout << mesh_report_json(check.report) << "\n";
+    else cli::print_mesh_report(std::cout, check.report);
+  }
   if (check.error) {
     std::cerr << "error: " << check.error->message << "\n";
     return exit_code(check.error->code);

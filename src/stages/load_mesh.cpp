@@ -58,18 +58,26 @@ double solid_angle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
 
 /// Turns every outermost-inverted component outward: a component's volume must be positive
 /// at even nesting depth and negative (a cavity) at odd depth. Returns how many flipped.
-int64_t orient_components(TriMesh& mesh, const detail::Topology& topo) {
-  const auto nc = static_cast<size_t>(topo.components);
-  std::vector<double> volume(nc, 0.0);
-  std::vector<int32_t> sample_vertex(nc, -1);
+std::vector<double> component_volumes(const TriMesh& mesh, const detail::Topology& topo) {
+  std::vector<double> volume(static_cast<size_t>(topo.components), 0.0);
   const Vec3 o = mesh.vertices.front();
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto c = static_cast<size_t>(topo.face_component[f]);
     const auto& t = mesh.triangles[f];
-    volume[c] += dot(mesh.vertices[static_cast<size_t>(t[0])] - o,
-                     cross(mesh.vertices[static_cast<size_t>(t[1])] - o,
-                           mesh.vertices[static_cast<size_t>(t[2])] - o)) / 6.0;
-    if (sample_vertex[c] < 0) sample_vertex[c] = t[0];
+    volume[static_cast<size_t>(topo.face_component[f])] +=
+        dot(mesh.vertices[static_cast<size_t>(t[0])] - o,
+            cross(mesh.vertices[static_cast<size_t>(t[1])] - o, mesh.vertices[static_cast<size_t>(t[2])] - o)) /
+        6.0;
+  }
+  return volume;
+}
+
+int64_t orient_components(TriMesh& mesh, const detail::Topology& topo) {
+  const auto nc = static_cast<size_t>(topo.components);
+  const std::vector<double> volume = component_volumes(mesh, topo);
+  std::vector<int32_t> sample_vertex(nc, -1);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto c = static_cast<size_t>(topo.face_component[f]);
+    if (sample_vertex[c] < 0) sample_vertex[c] = mesh.triangles[f][0];
   }
   std::vector<bool> flip(nc, false);
   constexpr size_t kMaxNestingTest = 64;  // beyond this, trust the global sign only
@@ -190,20 +198,21 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     return fail(std::move(check), name);
   }
 
-  r.flipped_components = orient_components(mesh, topo);
-  if (r.flipped_components > 0)
-    r.warnings.push_back(r.flipped_components == r.components
-                             ? "faces were oriented inwards: all faces flipped"
-                             : plural(r.flipped_components, "component was", "components were") +
-                                   " oriented inwards: flipped");
-  r.volume_mm3 = signed_volume(mesh);
+  // A surface that encloses nothing (flat, or every component squashed) is named as such
+  // before any other geometric check; |volume| per component, so orientation cannot cancel.
   const Vec3 size = r.bbox_mm.size();
   const double extent = std::max({size.x, size.y, size.z});
-  if (!(r.volume_mm3 > 1e-9 * extent * extent * extent)) {
+  const double min_volume = 1e-9 * extent * extent * extent;
+  double enclosed = 0;
+  for (double v : component_volumes(mesh, topo)) enclosed += std::abs(v);
+  if (!(enclosed > min_volume)) {
     d.zero_volume = true;
+    r.volume_mm3 = 0;
     return fail(std::move(check), name);
   }
 
+  // Self-intersections first: the nesting test that orients components assumes disjoint
+  // surfaces, and a fold repaired here may change nothing else.
   auto si = cgal::find_self_intersections(mesh);
   if (!si) {
     check.error = si.error();
@@ -242,11 +251,9 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     fixed.input_triangles = r.input_triangles;
     fixed.unreferenced_vertices = r.unreferenced_vertices;
     fixed.unit_mm = r.unit_mm;
-    fixed.flipped_components = r.flipped_components;
     fixed.defects.self_intersecting_pairs = d.self_intersecting_pairs;  // what the input had
     fixed.repaired_faces_removed = repaired.value().faces_removed;
     fixed.repaired_faces_added = repaired.value().faces_added;
-    fixed.warnings = r.warnings;
     fixed.warnings.push_back("repaired " + plural(d.self_intersecting_pairs, "self-intersecting face pair", "self-intersecting face pairs") +
                              ": " + std::to_string(fixed.repaired_faces_removed) + " faces removed, " +
                              std::to_string(fixed.repaired_faces_added) + " added");
@@ -255,6 +262,18 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     check.mesh = std::move(second.mesh);
     return check;
   }
+  r.flipped_components = orient_components(mesh, topo);
+  if (r.flipped_components > 0)
+    r.warnings.push_back(r.flipped_components == r.components
+                             ? "faces were oriented inwards: all faces flipped"
+                             : plural(r.flipped_components, "component was", "components were") +
+                                   " oriented inwards: flipped");
+  r.volume_mm3 = signed_volume(mesh);
+  if (!(r.volume_mm3 > min_volume)) {
+    d.zero_volume = true;
+    return fail(std::move(check), name);
+  }
+
   r.valid = true;
   r.verdict = "ok";
   check.mesh = std::move(mesh);

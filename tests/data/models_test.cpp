@@ -1,0 +1,144 @@
+// The shared real models load with the counts of ../shared/data/models/SOURCES.md, and
+// every broken mesh of ../shared/data/bad is rejected by the binary with its defect named.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "interlock/load_mesh.h"
+#include "support/fixtures.h"
+
+namespace interlock {
+namespace {
+
+struct ModelFacts {
+  const char* file;
+  int64_t vertices;  // after welding, before repair
+  int64_t faces;
+  int64_t genus;
+  bool repaired;
+  Vec3 min, max;  // SOURCES.md bounding box (world space for duck.glb)
+};
+
+// From ../shared/data/models/SOURCES.md (the table and the bounding boxes).
+const ModelFacts kModels[] = {
+    {"duck.glb", 2108, 4212, 0, true, {-0.693, 0.099, -0.613}, {0.962, 1.640, 0.539}},
+    {"duck.obj", 3290, 6576, 0, false, {-0.837, -0.906, -1.000}, {0.837, 0.906, 1.000}},
+    {"bimba.obj", 15653, 31302, 0, false, {-0.883, -1.000, -0.549}, {0.883, 1.000, 0.549}},
+    {"max_planck.obj", 5272, 10540, 0, false, {-65.80, -195.66, -39.81}, {126.92, 144.48, 204.41}},
+    {"bunny.obj", 15002, 30000, 0, false, {-1.000, -0.991, -0.775}, {1.000, 0.991, 0.775}},
+    {"rabbit.off", 453, 902, 0, false, {-0.460, -0.667, -0.959}, {0.467, 0.777, 1.016}},
+    {"buddha_head.obj", 31342, 62680, 0, false, {-0.779, -1.000, -0.940}, {0.779, 1.000, 0.940}},
+    {"vase.obj", 5922, 11840, 0, false, {-0.618, -1.000, -0.618}, {0.618, 1.000, 0.618}},
+    {"pumpkin.obj", 5002, 10000, 0, true, {-1.000, -0.864, -0.972}, {1.000, 0.864, 0.972}},
+    {"ring.obj", 10000, 20000, 1, false, {-1.000, -0.375, -1.000}, {1.000, 0.375, 1.000}},
+    {"ball.off", 1900, 3796, 0, false, {-10.913, -6.920, -6.928}, {2.915, 6.923, 6.927}},
+    {"torus.stl", 1536, 3072, 1, false, {-14.27, -14.27, 0.00}, {14.27, 14.27, 5.66}},
+    {"fertility.off", 4494, 9000, 4, false, {-75.66, -76.53, -36.82}, {123.54, 67.78, 36.45}},
+    {"fixed_top.ply", 2374, 4772, 7, false, {-60.00, 0.00, -60.00}, {60.00, 10.00, 60.00}},
+};
+
+std::string models_dir() {
+  const std::string d = test::shared_data_dir();
+  return d.empty() ? d : d + "/models";
+}
+
+class SharedModel : public ::testing::TestWithParam<ModelFacts> {};
+
+TEST_P(SharedModel, LoadsWithTheDocumentedCounts) {
+  const ModelFacts& m = GetParam();
+  if (models_dir().empty()) GTEST_SKIP() << "../shared/data is absent: shared model tests skipped";
+  MeshCheck c = check_mesh_file(models_dir() + "/" + m.file, {});
+  ASSERT_TRUE(c.mesh) << m.file << ": " << c.report.verdict;
+  EXPECT_EQ(c.report.input_vertices, m.vertices);
+  EXPECT_EQ(c.report.input_triangles, m.faces);
+  EXPECT_EQ(c.report.genus, m.genus);
+  EXPECT_EQ(c.report.components, 1);
+  EXPECT_EQ(c.report.defects.boundary_edges, 0);
+  EXPECT_EQ(c.report.defects.nonmanifold_edges, 0);
+  EXPECT_EQ(c.report.defects.nonmanifold_vertices, 0);
+  EXPECT_EQ(c.report.defects.inconsistent_edges, 0);
+  EXPECT_EQ(c.report.flipped_components, 0);
+  EXPECT_GT(c.report.volume_mm3, 0);
+  EXPECT_EQ(c.report.verdict, m.repaired ? "ok (repaired)" : "ok");
+  if (m.repaired) {
+    EXPECT_GT(c.report.defects.self_intersecting_pairs, 0);
+    EXPECT_GT(c.report.repaired_faces_removed, 0);
+    // A local repair: the face count barely moves.
+    EXPECT_LE(std::abs(c.report.triangles - m.faces), 20);
+  } else {
+    EXPECT_EQ(c.report.defects.self_intersecting_pairs, 0);
+    EXPECT_EQ(c.report.vertices, m.vertices);
+  }
+  const Vec3 size = m.max - m.min;
+  const double tol = 0.002 * std::max({size.x, size.y, size.z});
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(c.report.bbox_mm.min[a], m.min[a], tol) << m.file << " axis " << a;
+    EXPECT_NEAR(c.report.bbox_mm.max[a], m.max[a], tol) << m.file << " axis " << a;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModels, SharedModel, ::testing::ValuesIn(kModels),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.file;
+                           std::replace(n.begin(), n.end(), '.', '_');
+                           return n;
+                         });
+
+TEST(SharedModels, EveryFileInTheFolderIsCovered) {
+  if (models_dir().empty()) GTEST_SKIP() << "../shared/data is absent";
+  for (const auto& e : std::filesystem::directory_iterator(models_dir())) {
+    const std::string name = e.path().filename().string();
+    if (name == "SOURCES.md") continue;
+    EXPECT_TRUE(std::any_of(std::begin(kModels), std::end(kModels),
+                            [&](const ModelFacts& m) { return name == m.file; }))
+        << name << " has no expected counts in this test";
+  }
+}
+
+struct BadFacts {
+  const char* file;
+  const char* defect;  // what the one-line error must say
+};
+
+const BadFacts kBad[] = {
+    {"elephant_with_holes.off", "open boundary: 106 holes, 1353 boundary edges"},
+    {"cow_self_intersecting.off", "self-intersections: 101 face pairs"},
+    {"blobby_flipped_faces.off", "inconsistent orientation: 3069 edges join faces of opposite orientation"},
+    {"two_cubes_shared_edge.stl", "non-manifold edges: 1; non-manifold vertices: 2"},
+    {"turtle_broken.off", "open boundary: 7 holes, 99 boundary edges; non-manifold edges: 4; non-manifold vertices: 6"},
+};
+
+class BadMesh : public ::testing::TestWithParam<BadFacts> {};
+
+TEST_P(BadMesh, IsRejectedWithExitCode2AndOneLineNamingTheDefect) {
+  const BadFacts& b = GetParam();
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent: bad-input tests skipped";
+  test::CommandResult r = test::run_interlock({dir + "/bad/" + b.file});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind(std::string("error: ") + b.file + ": ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(b.defect), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBad, BadMesh, ::testing::ValuesIn(kBad), [](const auto& param_info) {
+  std::string n = param_info.param.file;
+  std::replace(n.begin(), n.end(), '.', '_');
+  return n;
+});
+
+TEST(SharedBad, EveryFileInTheFolderIsCovered) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/bad")) {
+    const std::string name = e.path().filename().string();
+    if (name == "SOURCES.md") continue;
+    EXPECT_TRUE(std::any_of(std::begin(kBad), std::end(kBad), [&](const BadFacts& b) { return name == b.file; }))
+        << name;
+  }
+}
+
+}  // namespace
+}  // namespace interlock

@@ -1,0 +1,53 @@
+// fixtures.h — constructed meshes and small helpers shared by the tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "interlock/mesh.h"
+
+namespace interlock::test {
+
+/// Axis-aligned box as 12 outward-oriented triangles (8 vertices).
+RawMesh make_box(Vec3 min, Vec3 max);
+/// Torus around z: major radius R, minor r, nu x nv quads split into triangles. Genus 1.
+RawMesh make_torus(double major_radius, double minor_radius, int nu, int nv);
+/// Concatenates soups (indices of b shifted).
+RawMesh append(RawMesh a, const RawMesh& b);
+/// Reverses every face.
+RawMesh flipped(RawMesh m);
+
+/// Writers used to test the readers (formats the project never writes itself).
+void write_ascii_stl(const std::string& path, const RawMesh& m);
+void write_binary_stl(const std::string& path, const RawMesh& m);
+void write_obj(const std::string& path, const RawMesh& m);
+void write_off(const std::string& path, const RawMesh& m);
+void write_ply(const std::string& path, const RawMesh& m, bool binary);
+void write_text(const std::string& path, const std::string& text);
+
+/// A fresh empty directory under the system temp dir, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// ../shared/data relative to the source tree, or empty when it is not there.
+std::string shared_data_dir();
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+/// Runs the interlock binary (path compiled in) with the given arguments.
+CommandResult run_interlock(const std::vector<std::string>& args);
+
+}  // namespace interlock::test

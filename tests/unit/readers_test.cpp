@@ -1,0 +1,270 @@
+// Every reader on files the test writes: counts, welding, transforms, and lying headers.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "interlock/load_mesh.h"
+#include "support/fixtures.h"
+
+namespace interlock {
+namespace {
+
+using test::TempDir;
+
+RawMesh cube() { return test::make_box({0, 0, 0}, {10, 20, 30}); }
+
+void expect_cube(const std::string& path, const char* format) {
+  MeshCheck c = check_mesh_file(path, {});
+  ASSERT_TRUE(c.mesh) << path << ": " << c.report.verdict;
+  EXPECT_EQ(c.report.format, format);
+  EXPECT_EQ(c.report.vertices, 8);
+  EXPECT_EQ(c.report.triangles, 12);
+  EXPECT_NEAR(c.report.volume_mm3, 6000.0, 1e-6);
+  EXPECT_NEAR(c.report.bbox_mm.max.z, 30.0, 1e-6);
+}
+
+TEST(Readers, AsciiStl) {
+  TempDir d;
+  test::write_ascii_stl(d.file("c.stl"), cube());
+  expect_cube(d.file("c.stl"), "STL");
+}
+
+TEST(Readers, BinaryStl) {
+  TempDir d;
+  test::write_binary_stl(d.file("c.STL"), cube());
+  expect_cube(d.file("c.STL"), "STL");
+}
+
+TEST(Readers, BinaryStlWhoseHeaderSaysSolid) {
+  TempDir d;
+  test::write_binary_stl(d.file("c.stl"), cube());
+  std::fstream f(d.file("c.stl"), std::ios::in | std::ios::out | std::ios::binary);
+  f.write("solid binary", 12);
+  f.close();
+  expect_cube(d.file("c.stl"), "STL");
+}
+
+TEST(Readers, Obj) {
+  TempDir d;
+  test::write_obj(d.file("c.obj"), cube());
+  expect_cube(d.file("c.obj"), "OBJ");
+}
+
+TEST(Readers, ObjQuadsAndNegativeIndicesAndNormals) {
+  TempDir d;
+  test::write_text(d.file("q.obj"),
+                   "# a cube as quads with relative indices\n"
+                   "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\n"
+                   "vn 0 0 1\n"
+                   "f 1//1 3//1 4//1 2//1\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\n"
+                   "f -7 -5 -1 -3\n");
+  MeshCheck c = check_mesh_file(d.file("q.obj"), {});
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  EXPECT_EQ(c.report.triangles, 12);
+  EXPECT_DOUBLE_EQ(c.report.volume_mm3, 1.0);
+}
+
+TEST(Readers, Off) {
+  TempDir d;
+  test::write_off(d.file("c.off"), cube());
+  expect_cube(d.file("c.off"), "OFF");
+}
+
+TEST(Readers, OffWithCommentsAnywhere) {
+  TempDir d;
+  test::write_text(d.file("c.off"),
+                   "# written by a tool\n\nOFF\n# counts\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                   "# faces\n3 0 2 1\n3 0 1 3 # trailing comment\n3 0 3 2\n3 1 2 3\n");
+  MeshCheck c = check_mesh_file(d.file("c.off"), {});
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  EXPECT_NEAR(c.report.volume_mm3, 1.0 / 6.0, 1e-12);
+}
+
+TEST(Readers, AsciiPly) {
+  TempDir d;
+  test::write_ply(d.file("c.ply"), cube(), false);
+  expect_cube(d.file("c.ply"), "PLY");
+}
+
+TEST(Readers, BinaryPlyWithFacePropertyAfterTheList) {
+  TempDir d;
+  test::write_ply(d.file("c.ply"), cube(), true);
+  expect_cube(d.file("c.ply"), "PLY");
+}
+
+// --- glTF: a hand-written file with a node hierarchy -------------------------------------
+
+std::string base64(const std::string& bytes) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8) | static_cast<unsigned char>(bytes[i + 2]);
+    out += t[(v >> 18) & 63];
+    out += t[(v >> 12) & 63];
+    out += t[(v >> 6) & 63];
+    out += t[v & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += t[(v >> 18) & 63];
+    out += t[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? t[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+/// The unit cube's buffer: 8 float3 positions then 36 uint16 indices.
+std::string cube_buffer() {
+  RawMesh m = test::make_box({0, 0, 0}, {1, 1, 1});
+  std::string b;
+  for (const Vec3& p : m.vertices) {
+    const float f[3] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+    b.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  for (const auto& t : m.triangles)
+    for (int64_t v : t) {
+      const auto i = static_cast<uint16_t>(v);
+      b.append(reinterpret_cast<const char*>(&i), 2);
+    }
+  return b;
+}
+
+std::string cube_gltf_json(const std::string& buffer_uri_field, const std::string& nodes) {
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":)" + nodes +
+         R"(,"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+         R"("buffers":[{)" + buffer_uri_field + R"("byteLength":168}],)"
+         R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":96},{"buffer":0,"byteOffset":96,"byteLength":72}],)"
+         R"("accessors":[{"bufferView":0,"componentType":5126,"count":8,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},)"
+         R"({"bufferView":1,"componentType":5123,"count":36,"type":"SCALAR"}]})";
+}
+
+// Root scales by 2 and has a child translated by (10, 0, 0) that holds the mesh.
+const char* kNodes = R"([{"scale":[2,2,2],"children":[1]},{"translation":[10,0,0],"mesh":0}])";
+
+TEST(Readers, GltfAppliesTheNodeHierarchy) {
+  TempDir d;
+  const std::string uri = "\"uri\":\"data:application/octet-stream;base64," + base64(cube_buffer()) + "\",";
+  test::write_text(d.file("c.gltf"), cube_gltf_json(uri, kNodes));
+  MeshCheck c = check_mesh_file(d.file("c.gltf"), {});
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  EXPECT_EQ(c.report.format, "glTF");
+  EXPECT_DOUBLE_EQ(c.report.volume_mm3, 8.0);
+  EXPECT_DOUBLE_EQ(c.report.bbox_mm.min.x, 20.0);  // 2 * (0 + 10)
+  EXPECT_DOUBLE_EQ(c.report.bbox_mm.max.x, 22.0);
+}
+
+TEST(Readers, GltfMirroringTransformKeepsTheSolidOutward) {
+  TempDir d;
+  const std::string uri = "\"uri\":\"data:application/octet-stream;base64," + base64(cube_buffer()) + "\",";
+  test::write_text(d.file("m.gltf"), cube_gltf_json(uri, R"([{"scale":[-1,1,1],"mesh":0}])"));
+  MeshCheck c = check_mesh_file(d.file("m.gltf"), {});
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  EXPECT_EQ(c.report.flipped_components, 0) << "the reader must reverse the winding itself";
+  EXPECT_DOUBLE_EQ(c.report.volume_mm3, 1.0);
+  EXPECT_DOUBLE_EQ(c.report.bbox_mm.min.x, -1.0);
+}
+
+TEST(Readers, Glb) {
+  TempDir d;
+  std::string json = cube_gltf_json("", kNodes);
+  while (json.size() % 4) json += ' ';
+  const std::string bin = cube_buffer();  // 168 bytes, a multiple of 4
+  std::string glb = "glTF";
+  auto u32 = [&](uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  u32(static_cast<uint32_t>(json.size()));
+  u32(0x4E4F534A);  // JSON
+  glb += json;
+  u32(static_cast<uint32_t>(bin.size()));
+  u32(0x004E4942);  // BIN
+  glb += bin;
+  test::write_text(d.file("c.glb"), glb);
+  MeshCheck c = check_mesh_file(d.file("c.glb"), {});
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  EXPECT_EQ(c.report.format, "GLB");
+  EXPECT_DOUBLE_EQ(c.report.volume_mm3, 8.0);
+}
+
+TEST(Readers, GltfAccessorPastItsBufferIsAnError) {
+  TempDir d;
+  std::string b = cube_buffer();
+  b.resize(100);  // indices cut off
+  std::string json = cube_gltf_json("\"uri\":\"data:application/octet-stream;base64," + base64(b) + "\",", kNodes);
+  json.replace(json.find("\"byteLength\":168"), 16, "\"byteLength\":100");
+  test::write_text(d.file("short.gltf"), json);
+  MeshCheck c = check_mesh_file(d.file("short.gltf"), {});
+  ASSERT_TRUE(c.error);
+  EXPECT_EQ(c.error->code, ErrorCode::InvalidInput);
+  EXPECT_EQ(c.error->message.rfind("short.gltf: ", 0), 0u) << c.error->message;
+}
+
+// --- files that are not meshes --------------------------------------------------------------
+
+std::string error_of(const std::string& path) {
+  MeshCheck c = check_mesh_file(path, {});
+  EXPECT_TRUE(c.error) << path;
+  if (!c.error) return "";
+  EXPECT_EQ(c.error->code, ErrorCode::InvalidInput);
+  return c.error->message;
+}
+
+TEST(Readers, LyingBinaryStlHeader) {
+  TempDir d;
+  test::write_binary_stl(d.file("c.stl"), cube());
+  std::fstream f(d.file("c.stl"), std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(80);
+  const uint32_t huge = 0xFFFFFFFFu;
+  f.write(reinterpret_cast<const char*>(&huge), 4);
+  f.close();
+  EXPECT_EQ(error_of(d.file("c.stl")),
+            "c.stl: truncated or malformed binary STL: header declares 4294967295 triangles "
+            "(214748364834 bytes), the file has 684 bytes");
+}
+
+TEST(Readers, LyingOffHeader) {
+  TempDir d;
+  test::write_text(d.file("c.off"), "OFF\n1000000000 1 0\n0 0 0\n");
+  EXPECT_NE(error_of(d.file("c.off")).find("truncated OFF: header declares 1000000000 vertices"),
+            std::string::npos);
+}
+
+TEST(Readers, LyingPlyHeader) {
+  TempDir d;
+  test::write_text(d.file("c.ply"),
+                   "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\nproperty float x\n"
+                   "property float y\nproperty float z\nend_header\n");
+  EXPECT_NE(error_of(d.file("c.ply")).find("truncated PLY"), std::string::npos);
+}
+
+TEST(Readers, EmptyMissingDirectoryUnsupported) {
+  TempDir d;
+  test::write_text(d.file("e.stl"), "");
+  EXPECT_EQ(error_of(d.file("e.stl")), "e.stl: empty file");
+  EXPECT_EQ(error_of(d.file("nope.obj")), "nope.obj: cannot open: no such file");
+  std::filesystem::create_directory(d.file("dir.stl"));
+  EXPECT_EQ(error_of(d.file("dir.stl")), "dir.stl: cannot open: is a directory");
+  test::write_text(d.file("x.dae"), "<collada/>");
+  EXPECT_NE(error_of(d.file("x.dae")).find("unsupported format '.dae'"), std::string::npos);
+}
+
+TEST(Readers, TextWithAMeshExtension) {
+  TempDir d;
+  test::write_text(d.file("notes.obj"), "this is not a mesh\njust words\n");
+  EXPECT_NE(error_of(d.file("notes.obj")).find("notes.obj: "), std::string::npos);
+  test::write_text(d.file("notes.stl"), "hello world, not an STL\n");
+  EXPECT_NE(error_of(d.file("notes.stl")).find("not an STL file"), std::string::npos);
+  test::write_text(d.file("notes.off"), "hello\n");
+  EXPECT_NE(error_of(d.file("notes.off")).find("not an OFF file"), std::string::npos);
+  test::write_text(d.file("notes.glb"), "hello, not binary glTF at all");
+  EXPECT_NE(error_of(d.file("notes.glb")).find("notes.glb: unreadable GLB"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace interlock
