@@ -38,6 +38,8 @@ const ModelFacts kModels[] = {
     {"fixed_top.ply", 2374, 4772, 7, false, {-60.00, 0.00, -60.00}, {60.00, 10.00, 60.00}},
 };
 
+void PrintTo(const ModelFacts& m, std::ostream* os) { *os << m.file; }
+
 std::string models_dir() {
   const std::string d = test::shared_data_dir();
   return d.empty() ? d : d + "/models";
@@ -108,6 +110,8 @@ const BadFacts kBad[] = {
     {"two_cubes_shared_edge.stl", "non-manifold edges: 1; non-manifold vertices: 2"},
     {"turtle_broken.off", "open boundary: 7 holes, 99 boundary edges; non-manifold edges: 4; non-manifold vertices: 6"},
 };
+
+void PrintTo(const BadFacts& b, std::ostream* os) { *os << b.file; }
 
 class BadMesh : public ::testing::TestWithParam<BadFacts> {};
 
