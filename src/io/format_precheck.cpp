@@ -4,7 +4,11 @@
 // vertices in 30 bytes) must become one clear error, never a huge allocation or a long
 // loop inside a library reader. The bounds here are lower bounds on the bytes each record
 // needs, so a valid file always passes.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <iterator>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -22,6 +26,11 @@ std::string read_prefix(const std::string& path, size_t n) {
   in.read(s.data(), static_cast<std::streamsize>(n));
   s.resize(static_cast<size_t>(in.gcount()));
   return s;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 Error invalid(const std::string& name, const std::string& what) {
@@ -87,21 +96,16 @@ Status precheck_off(const std::string& path, const std::string& name, std::uintm
   Tokens tokens(head);
   std::string tok;
   if (!tokens.next(tok)) return invalid(name, "not an OFF file: no header");
-  bool binary = false;
   const bool has_keyword = tok.size() >= 3 && tok.compare(tok.size() - 3, 3, "OFF") == 0;
   if (has_keyword) {
     if (!tokens.next(tok)) return invalid(name, "truncated OFF: header has no counts");
-    if (tok == "BINARY") {
-      binary = true;
-      return Ok{};  // binary OFF counts are not text; OpenMesh checks them itself
-    }
+    if (tok == "BINARY") return Ok{};  // binary counts are not text; OpenMesh checks them
   }
   long long nv = 0, nf = 0, ne = 0;
   std::string tf, te;
   if (!parse_count(tok, nv) || !tokens.next(tf) || !parse_count(tf, nf) || !tokens.next(te) ||
       !parse_count(te, ne))
     return invalid(name, "not an OFF file: header is not 'OFF' followed by vertex, face and edge counts");
-  (void)binary;
   // Each vertex needs at least three numbers and separators, each face at least four.
   const std::uintmax_t needed = 6ull * static_cast<std::uintmax_t>(nv) +
                                 8ull * static_cast<std::uintmax_t>(nf);
@@ -135,6 +139,8 @@ Status precheck_ply(const std::string& path, const std::string& name, std::uintm
   long long element_count = 0;
   std::string element_name;
   std::vector<std::pair<std::string, long long>> elements;
+  std::vector<int> xyz_columns;  // property positions of x, y, z in the vertex element
+  int column = 0;
   auto close_element = [&] {
     needed += element_bytes * static_cast<std::uintmax_t>(element_count);
     element_bytes = 0;
@@ -157,6 +163,7 @@ Status precheck_ply(const std::string& path, const std::string& name, std::uintm
       if (!parse_count(count, element_count))
         return invalid(name, "malformed PLY: element '" + element_name + "' has count '" + count + "'");
       elements.emplace_back(element_name, element_count);
+      column = 0;
     } else if (w == "property") {
       std::string type;
       words >> type;
@@ -167,10 +174,16 @@ Status precheck_ply(const std::string& path, const std::string& name, std::uintm
         if (cs == 0 || is == 0) return invalid(name, "malformed PLY: bad list property types");
         // A face list holds at least its count; faces need 3 items to be faces at all.
         element_bytes += ascii ? 2 : static_cast<std::uintmax_t>(cs);
+        ++column;
       } else {
         const int ts = ply_type_size(type);
         if (ts == 0) return invalid(name, "malformed PLY: unknown property type '" + type + "'");
         element_bytes += ascii ? 2 : static_cast<std::uintmax_t>(ts);
+        std::string prop;
+        words >> prop;
+        if (element_name == "vertex" && (prop == "x" || prop == "y" || prop == "z"))
+          xyz_columns.push_back(column);
+        ++column;
       }
     }
   }
@@ -183,7 +196,118 @@ Status precheck_ply(const std::string& path, const std::string& name, std::uintm
                              std::to_string(needed) + " bytes), the file has " +
                              std::to_string(size) + " bytes");
   }
+  if (ascii && !xyz_columns.empty()) {
+    // One record per line; skip the elements before "vertex", then check x, y, z.
+    const std::string text = read_all(path);
+    size_t pos = text.find('\n', text.find("end_header"));
+    pos = pos == std::string::npos ? text.size() : pos + 1;
+    auto next_line = [&](size_t at) {
+      const size_t nl = text.find('\n', at);
+      return nl == std::string::npos ? text.size() : nl + 1;
+    };
+    int64_t bad = 0;
+    for (const auto& [ename, n] : elements) {
+      for (long long k = 0; k < n && pos < text.size(); ++k) {
+        const size_t line_end = next_line(pos);
+        if (ename == "vertex") {
+          const char* p = text.data() + pos;
+          const char* line_stop = text.data() + line_end;
+          bool nonfinite = false;
+          for (int col = 0; p < line_stop; ++col) {
+            char* stop = nullptr;
+            const double v = std::strtod(p, &stop);
+            if (stop == p) break;
+            if (!std::isfinite(v) &&
+                std::find(xyz_columns.begin(), xyz_columns.end(), col) != xyz_columns.end())
+              nonfinite = true;
+            p = stop;
+          }
+          bad += nonfinite ? 1 : 0;
+        }
+        pos = line_end;
+      }
+      if (ename == "vertex") break;
+    }
+    if (bad > 0)
+      return invalid(name, std::string("non-finite coordinates: ") + std::to_string(bad) +
+                               (bad == 1 ? " vertex" : " vertices"));
+  }
   return Ok{};
+}
+
+/// Parses up to `count` numbers at `p` with strtod (which, unlike the iostream parsing the
+/// library readers use, understands nan and inf) and reports whether any is not finite.
+bool has_nonfinite(const char*& p, const char* end, int count) {
+  bool bad = false;
+  for (int i = 0; i < count && p < end; ++i) {
+    while (p < end && (*p == ' ' || *p == '\t')) ++p;
+    char* stop = nullptr;
+    const double v = std::strtod(p, &stop);
+    if (stop == p) break;
+    if (!std::isfinite(v)) bad = true;
+    p = stop;
+  }
+  return bad;
+}
+
+/// Text formats: vertices whose coordinates are nan or inf. OpenMesh's text readers fail on
+/// such tokens mid-record and silently misread the rest of the file, so the defect must be
+/// found here, by name, before they run.
+int64_t count_nonfinite_text_vertices(const std::string& text, MeshFormat format) {
+  int64_t count = 0;
+  const char* p = text.data();
+  const char* end = p + text.size();
+  auto next_line = [&] {
+    while (p < end && *p != '\n') ++p;
+    if (p < end) ++p;
+  };
+  auto skip_blank = [&] {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+  };
+  if (format == MeshFormat::Obj || format == MeshFormat::Stl) {
+    const std::string key = format == MeshFormat::Obj ? "v" : "vertex";
+    while (p < end) {
+      skip_blank();
+      if (static_cast<size_t>(end - p) > key.size() && std::equal(key.begin(), key.end(), p) &&
+          (p[key.size()] == ' ' || p[key.size()] == '\t')) {
+        p += key.size();
+        if (has_nonfinite(p, end, 3)) ++count;
+      }
+      next_line();
+    }
+  } else if (format == MeshFormat::Off) {
+    // Header keyword and counts, then nv vertex records; comments and blank lines skipped.
+    long long nv = -1;
+    int header_numbers = 0;
+    while (p < end && nv < 0) {
+      skip_blank();
+      if (p < end && (*p == '#' || *p == '\n')) {
+        next_line();
+        continue;
+      }
+      if (p < end && std::isalpha(static_cast<unsigned char>(*p))) {
+        while (p < end && !std::isspace(static_cast<unsigned char>(*p))) ++p;
+        continue;
+      }
+      char* stop = nullptr;
+      const long long v = std::strtoll(p, &stop, 10);
+      if (stop == p) return 0;
+      p = stop;
+      if (header_numbers++ == 0) nv = v;
+    }
+    next_line();
+    for (long long i = 0; i < nv && p < end;) {
+      skip_blank();
+      if (p < end && (*p == '#' || *p == '\n')) {
+        next_line();
+        continue;
+      }
+      if (has_nonfinite(p, end, 3)) ++count;
+      next_line();
+      ++i;
+    }
+  }
+  return count;
 }
 
 }  // namespace
@@ -191,13 +315,31 @@ Status precheck_ply(const std::string& path, const std::string& name, std::uintm
 Status precheck_file(const std::string& path, const std::string& display_name, MeshFormat format,
                      std::uintmax_t size) {
   switch (format) {
-    case MeshFormat::Stl: return precheck_stl(path, display_name, size);
-    case MeshFormat::Off: return precheck_off(path, display_name, size);
+    case MeshFormat::Stl: {
+      Status st = precheck_stl(path, display_name, size);
+      if (!st) return st;
+      const std::string head = read_prefix(path, 84);
+      uint32_t n = 0;
+      if (head.size() == 84) std::memcpy(&n, head.data() + 80, 4);
+      if (size == 84 + 50 * static_cast<std::uintmax_t>(n)) return Ok{};  // binary: floats are checked later
+      break;
+    }
+    case MeshFormat::Off: {
+      Status st = precheck_off(path, display_name, size);
+      if (!st) return st;
+      break;
+    }
     case MeshFormat::Ply: return precheck_ply(path, display_name, size);
     case MeshFormat::Obj:
+      break;
     case MeshFormat::Gltf:
     case MeshFormat::Glb: return Ok{};
   }
+  // Text STL, OBJ, OFF: coordinates that are not finite.
+  const int64_t bad = count_nonfinite_text_vertices(read_all(path), format);
+  if (bad > 0)
+    return invalid(display_name, std::string("non-finite coordinates: ") + std::to_string(bad) +
+                                     (bad == 1 ? " vertex" : " vertices"));
   return Ok{};
 }
 

@@ -1,6 +1,7 @@
 // Every reader on files the test writes: counts, welding, transforms, and lying headers.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -264,6 +265,28 @@ TEST(Readers, TextWithAMeshExtension) {
   EXPECT_NE(error_of(d.file("notes.off")).find("not an OFF file"), std::string::npos);
   test::write_text(d.file("notes.glb"), "hello, not binary glTF at all");
   EXPECT_NE(error_of(d.file("notes.glb")).find("notes.glb: unreadable GLB"), std::string::npos);
+}
+
+TEST(Readers, NonFiniteCoordinatesAreNamedInEveryFormat) {
+  // The library readers' iostream parsing fails on nan/inf mid-record; the defect must
+  // still come out by name, not as garbage indices.
+  TempDir d;
+  RawMesh m = cube();
+  m.vertices[2].y = std::nan("");
+  m.vertices[6].z = -INFINITY;
+  test::write_obj(d.file("n.obj"), m);
+  test::write_off(d.file("n.off"), m);
+  test::write_ascii_stl(d.file("n.stl"), m);
+  test::write_ply(d.file("n.ply"), m, false);
+  test::write_binary_stl(d.file("b.stl"), m);
+  test::write_ply(d.file("b.ply"), m, true);
+  EXPECT_EQ(error_of(d.file("n.obj")), "n.obj: non-finite coordinates: 2 vertices");
+  EXPECT_EQ(error_of(d.file("n.off")), "n.off: non-finite coordinates: 2 vertices");
+  EXPECT_EQ(error_of(d.file("n.ply")), "n.ply: non-finite coordinates: 2 vertices");
+  // STL stores each vertex once per facet corner, so its count is of corners: only the name.
+  EXPECT_NE(error_of(d.file("n.stl")).find("n.stl: non-finite coordinates: "), std::string::npos);
+  EXPECT_NE(error_of(d.file("b.stl")).find("b.stl: non-finite coordinates: "), std::string::npos);
+  EXPECT_EQ(error_of(d.file("b.ply")), "b.ply: non-finite coordinates: 2 vertices");
 }
 
 }  // namespace
