@@ -1,5 +1,5 @@
 # CGAL lives only here (src/cgal), behind a CGAL-free header.
-add_library(interlock_cgal STATIC cgal/mesh_repair.cpp)
+add_library(interlock_cgal STATIC cgal/surface_ops.cpp)
 set_target_properties(interlock_cgal PROPERTIES INTERLOCK_CGAL TRUE)
 target_include_directories(interlock_cgal PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_cgal PRIVATE CGAL::CGAL)
@@ -18,6 +18,8 @@ add_library(interlock_core STATIC
   mesh.cpp
   detail/mesh_topology.cpp
   detail/weld_vertices.cpp
+  detail/ray_parity.cpp
+  stages/sample_voxels.cpp
   stages/load_mesh.cpp
   stages/mesh_report_json.cpp)
 target_include_directories(interlock_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,7 +13,8 @@ interlock_target_flags(interlock_test_support)
 add_executable(interlock_unit_tests
   unit/load_mesh_test.cpp
   unit/readers_test.cpp
-  unit/topology_test.cpp)
+  unit/topology_test.cpp
+  unit/sample_voxels_test.cpp)
 target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support GTest::gtest_main)
 interlock_target_flags(interlock_unit_tests)
 gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

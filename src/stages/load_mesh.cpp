@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "cgal/mesh_repair.h"
+#include "cgal/surface_ops.h"
 #include "detail/mesh_topology.h"
 #include "detail/weld_vertices.h"
 #include "io/read_mesh_file.h"

@@ -45,6 +45,66 @@ RawMesh make_torus(double R, double r, int nu, int nv) {
   return m;
 }
 
+RawMesh make_sphere(double radius, int nu, int nv) {
+  RawMesh m;
+  m.vertices.push_back({0, 0, -radius});
+  for (int j = 1; j < nv; ++j) {
+    const double th = std::numbers::pi * j / nv - std::numbers::pi / 2;
+    for (int i = 0; i < nu; ++i) {
+      const double ph = 2 * std::numbers::pi * i / nu;
+      m.vertices.push_back({radius * std::cos(th) * std::cos(ph), radius * std::cos(th) * std::sin(ph), radius * std::sin(th)});
+    }
+  }
+  m.vertices.push_back({0, 0, radius});
+  auto ring = [&](int j, int i) { return int64_t(1 + (j - 1) * nu + (i % nu)); };
+  const int64_t top = int64_t(m.vertices.size()) - 1;
+  for (int i = 0; i < nu; ++i) m.triangles.push_back({0, ring(1, i + 1), ring(1, i)});
+  for (int j = 1; j + 1 < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.triangles.push_back({ring(j, i), ring(j, i + 1), ring(j + 1, i + 1)});
+      m.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j + 1, i)});
+    }
+  for (int i = 0; i < nu; ++i) m.triangles.push_back({top, ring(nv - 1, i), ring(nv - 1, i + 1)});
+  return m;
+}
+
+RawMesh make_voxel_solid(const std::vector<std::array<int, 3>>& cells, double cell, Vec3 origin) {
+  auto occupied = [&](int x, int y, int z) {
+    for (const auto& c : cells)
+      if (c[0] == x && c[1] == y && c[2] == z) return true;
+    return false;
+  };
+  RawMesh m;
+  for (const auto& c : cells)
+    for (int d = 0; d < 6; ++d) {
+      const int axis = d >> 1, sgn = (d & 1) ? -1 : 1;
+      int n[3] = {c[0], c[1], c[2]};
+      n[axis] += sgn;
+      if (occupied(n[0], n[1], n[2])) continue;
+      // Quad on the face: corners (0,0),(1,0),(1,1),(0,1) in axes (axis+1, axis+2), CCW
+      // seen from outside for +axis, reversed for -axis (TOOLCHAIN.md 5.3).
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      int uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      if (sgn < 0) std::swap(uv[1], uv[3]);
+      const auto base = int64_t(m.vertices.size());
+      for (const auto& q : uv) {
+        double p[3] = {double(c[0]), double(c[1]), double(c[2])};
+        p[axis] += sgn > 0 ? 1 : 0;
+        p[u] += q[0];
+        p[v] += q[1];
+        m.vertices.push_back({origin.x + p[0] * cell, origin.y + p[1] * cell, origin.z + p[2] * cell});
+      }
+      m.triangles.push_back({base, base + 1, base + 2});
+      m.triangles.push_back({base, base + 2, base + 3});
+    }
+  return m;
+}
+
+RawMesh translated(RawMesh m, Vec3 offset) {
+  for (Vec3& p : m.vertices) p = p + offset;
+  return m;
+}
+
 RawMesh append(RawMesh a, const RawMesh& b) {
   const auto off = static_cast<int64_t>(a.vertices.size());
   a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());

@@ -12,6 +12,14 @@ namespace interlock::test {
 RawMesh make_box(Vec3 min, Vec3 max);
 /// Torus around z: major radius R, minor r, nu x nv quads split into triangles. Genus 1.
 RawMesh make_torus(double major_radius, double minor_radius, int nu, int nv);
+/// UV sphere of radius r at the origin: nu segments around z, nv from pole to pole.
+RawMesh make_sphere(double radius, int nu, int nv);
+/// The boundary of a set of unit cubes (cells (x,y,z) of size `cell` at `origin`), as
+/// outward quads split into triangles; vertices are not shared between quads (weld them).
+/// The set must not have cells touching only along an edge or at a corner.
+RawMesh make_voxel_solid(const std::vector<std::array<int, 3>>& cells, double cell, Vec3 origin);
+/// Moves every vertex by `offset`.
+RawMesh translated(RawMesh m, Vec3 offset);
 /// Concatenates soups (indices of b shifted).
 RawMesh append(RawMesh a, const RawMesh& b);
 /// Reverses every face.

@@ -1,7 +1,12 @@
-// mesh_repair.cpp — self-intersection detection and local repair with CGAL 5.5.
-#include "cgal/mesh_repair.h"
+// surface_ops.cpp — self-intersections, repair, remeshing, point location (CGAL 5.5).
+#include "cgal/surface_ops.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -118,6 +123,44 @@ Result<RepairedMesh> repair_self_intersections(const TriMesh& mesh) {
   diff.clear();
   std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(diff));
   out.faces_added = static_cast<int64_t>(diff.size());
+  return out;
+}
+
+bool does_self_intersect(const TriMesh& mesh) {
+  Mesh m;
+  if (!to_surface_mesh(mesh, m)) return true;
+  return PMP::does_self_intersect(m);
+}
+
+Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
+                                 int iterations) {
+  Mesh m;
+  if (!to_surface_mesh(mesh, m)) return make_error(ErrorCode::Internal, "remeshing needs a manifold mesh");
+  std::vector<Mesh::Face_index> selection;
+  if (faces.empty()) {
+    for (auto f : m.faces()) selection.push_back(f);
+  } else {
+    for (int32_t f : faces) selection.push_back(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+  }
+  try {
+    PMP::isotropic_remeshing(selection, edge_length, m, CGAL::parameters::number_of_iterations(iterations));
+  } catch (const std::exception& e) {
+    return make_error(ErrorCode::GeometryFailure, std::string("remeshing failed: ") + e.what());
+  }
+  m.collect_garbage();
+  if (!CGAL::is_closed(m)) return make_error(ErrorCode::GeometryFailure, "remeshing opened the surface");
+  return from_surface_mesh(m);
+}
+
+std::vector<int8_t> side_of_mesh(const TriMesh& mesh, const std::vector<Vec3>& points) {
+  Mesh m;
+  std::vector<int8_t> out(points.size(), 0);
+  if (!to_surface_mesh(mesh, m)) return out;
+  CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(m);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const CGAL::Bounded_side b = side(Point(points[i].x, points[i].y, points[i].z));
+    out[i] = b == CGAL::ON_BOUNDED_SIDE ? 1 : (b == CGAL::ON_BOUNDARY ? 0 : -1);
+  }
   return out;
 }
 

@@ -1,4 +1,5 @@
-// mesh_repair.h — CGAL-free interface to the CGAL routines that check and repair inputs.
+// surface_ops.h — CGAL-free interface to the CGAL routines on closed surfaces: checking and
+// repairing inputs, remeshing, and an exact inside/outside oracle for tests.
 // Only src/cgal/*.cpp include CGAL; callers see interlock types only.
 #pragma once
 
@@ -29,5 +30,17 @@ struct RepairedMesh {
 /// refills the holes, smooths the patch. Succeeds only when the result is closed, manifold
 /// and free of self-intersections; otherwise ErrorCode::InvalidInput.
 Result<RepairedMesh> repair_self_intersections(const TriMesh& mesh);
+
+/// Whether the mesh has any self-intersecting face pair (precondition as above).
+bool does_self_intersect(const TriMesh& mesh);
+
+/// CGAL's isotropic remeshing of the faces listed (all when empty) towards `edge_length`,
+/// `iterations` rounds. The mesh stays closed and manifold. Returns the remeshed mesh.
+Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
+                                 int iterations);
+
+/// Side_of_triangle_mesh for every point: +1 inside, 0 on the boundary, -1 outside.
+/// Exact predicates; used as the test oracle of the ray-parity sampler.
+std::vector<int8_t> side_of_mesh(const TriMesh& mesh, const std::vector<Vec3>& points);
 
 }  // namespace interlock::cgal
