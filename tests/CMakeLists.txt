@@ -22,8 +22,9 @@ gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 # Tests on the shared models and bad meshes (skip when ../shared is absent), and the CLI.
 add_executable(interlock_data_tests
   data/models_test.cpp
+  data/ray_parity_oracle_test.cpp
   cli/cli_test.cpp)
-target_link_libraries(interlock_data_tests PRIVATE interlock_test_support interlock_cli nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(interlock_data_tests PRIVATE interlock_test_support interlock_cli interlock_cgal nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(interlock_data_tests interlock)
 interlock_target_flags(interlock_data_tests)
 gtest_discover_tests(interlock_data_tests PROPERTIES LABELS "data;cli" DISCOVERY_TIMEOUT 60)
