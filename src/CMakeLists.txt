@@ -19,7 +19,11 @@ add_library(interlock_core STATIC
   detail/mesh_topology.cpp
   detail/weld_vertices.cpp
   detail/ray_parity.cpp
+  detail/voxel_components.cpp
+  stages/deform_fragments.cpp
   stages/sample_voxels.cpp
+  stages/choose_grid.cpp
+  stages/classify_voxels.cpp
   stages/load_mesh.cpp
   stages/mesh_report_json.cpp)
 target_include_directories(interlock_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})

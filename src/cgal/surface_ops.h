@@ -39,6 +39,13 @@ bool does_self_intersect(const TriMesh& mesh);
 Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
                                  int iterations);
 
+/// Whether any face of the list intersects any face of the mesh (other than along a shared
+/// edge or vertex). Same precondition as above.
+bool does_self_intersect_near(const TriMesh& mesh, const std::vector<int32_t>& faces);
+
+/// The largest distance from any of `points` to the surface of `reference` (AABB tree).
+double max_distance_to_surface(const TriMesh& reference, const std::vector<Vec3>& points);
+
 /// Side_of_triangle_mesh for every point: +1 inside, 0 on the boundary, -1 outside.
 /// Exact predicates; used as the test oracle of the ray-parity sampler.
 std::vector<int8_t> side_of_mesh(const TriMesh& mesh, const std::vector<Vec3>& points);

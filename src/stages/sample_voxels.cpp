@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "detail/ray_parity.h"
+#include "detail/voxel_components.h"
 
 namespace interlock {
 
@@ -38,30 +39,41 @@ VoxelShape analyze_voxel(const SampleLattice& lattice, int x, int y, int z, cons
   const int n = k + 1;
   const int64_t i0 = int64_t(x) * k, j0 = int64_t(y) * k, k0 = int64_t(z) * k;
   VoxelShape v;
-  // Local copy of the voxel's points: 0 outside, 1 solid.
-  std::vector<uint8_t> solid(size_t(n) * n * n);
+  // First pass: counts only. Most voxels are empty or full and need nothing more.
   int64_t strictly_inside = 0, solid_count = 0;
+  for (int c = 0; c < n; ++c)
+    for (int b = 0; b < n; ++b) {
+      const SampleState* row = &lattice.states[size_t(lattice.index(i0, j0 + b, k0 + c))];
+      for (int a = 0; a < n; ++a) {
+        strictly_inside += row[a] == SampleState::Inside;
+        solid_count += row[a] != SampleState::Outside;
+      }
+    }
+  if (strictly_inside == 0) return v;  // empty: at most touches the surface
+  if (solid_count == int64_t(n) * n * n) {
+    v.type = VoxelType::Full;
+    v.volume = 1.0f;
+    v.components = 1;
+    v.contact.fill(1.0f);
+    return v;
+  }
+  // Partial: weighted volume, face contacts, connected pieces.
+  thread_local std::vector<uint8_t> solid;
+  solid.assign(size_t(n) * n * n, 0);
   double weighted = 0;
   for (int c = 0; c < n; ++c)
-    for (int b = 0; b < n; ++b)
+    for (int b = 0; b < n; ++b) {
+      const SampleState* row = &lattice.states[size_t(lattice.index(i0, j0 + b, k0 + c))];
+      const double wbc = ((b == 0 || b == k) ? 0.5 : 1.0) * ((c == 0 || c == k) ? 0.5 : 1.0);
       for (int a = 0; a < n; ++a) {
-        const SampleState s = lattice.states[size_t(lattice.index(i0 + a, j0 + b, k0 + c))];
-        const bool is_solid = s != SampleState::Outside;
-        solid[size_t((c * n + b) * n + a)] = is_solid;
-        if (s == SampleState::Inside) ++strictly_inside;
-        if (is_solid) {
-          ++solid_count;
-          const double wa = (a == 0 || a == k) ? 0.5 : 1.0, wb = (b == 0 || b == k) ? 0.5 : 1.0,
-                       wc = (c == 0 || c == k) ? 0.5 : 1.0;
-          weighted += wa * wb * wc;
-        }
+        if (row[a] == SampleState::Outside) continue;
+        solid[size_t((c * n + b) * n + a)] = 1;
+        weighted += wbc * ((a == 0 || a == k) ? 0.5 : 1.0);
       }
-  if (strictly_inside == 0) return v;  // empty: at most touches the surface
+    }
+  v.type = VoxelType::Partial;
   v.volume = float(weighted / (double(k) * k * k));
-  v.type = solid_count == int64_t(n) * n * n ? VoxelType::Full : VoxelType::Partial;
-  if (v.type == VoxelType::Full) v.volume = 1.0f;
-  v.tiny = v.type == VoxelType::Partial && v.volume < options.tiny_volume;
-  // Contact per face.
+  v.tiny = v.volume < options.tiny_volume;
   for (int dir = 0; dir < 6; ++dir) {
     const int axis = axis_of(dir);
     const int fixed = sign_of(dir) > 0 ? k : 0;
@@ -76,30 +88,9 @@ VoxelShape analyze_voxel(const SampleLattice& lattice, int x, int y, int z, cons
       }
     v.contact[size_t(dir)] = float(count) / float(n * n);
   }
-  // Connected pieces (BFS, 6-connected).
-  std::vector<int32_t> queue;
-  queue.reserve(solid.size());
-  int components = 0;
-  for (size_t start = 0; start < solid.size(); ++start) {
-    if (solid[start] != 1) continue;
-    ++components;
-    solid[start] = 2;
-    queue.clear();
-    queue.push_back(int32_t(start));
-    for (size_t h = 0; h < queue.size(); ++h) {
-      const int32_t p = queue[h];
-      const int a = p % n, b = (p / n) % n, c = p / (n * n);
-      const int nb[6][3] = {{a + 1, b, c}, {a - 1, b, c}, {a, b + 1, c}, {a, b - 1, c}, {a, b, c + 1}, {a, b, c - 1}};
-      for (const auto& q : nb) {
-        if (q[0] < 0 || q[0] >= n || q[1] < 0 || q[1] >= n || q[2] < 0 || q[2] >= n) continue;
-        const size_t qi = size_t((q[2] * n + q[1]) * n + q[0]);
-        if (solid[qi] == 1) {
-          solid[qi] = 2;
-          queue.push_back(int32_t(qi));
-        }
-      }
-    }
-  }
+  // Connected pieces (6-connected).
+  thread_local std::vector<int32_t> label;
+  const int components = detail::label_components(solid, n, label);
   v.components = uint8_t(std::min(components, 255));
   return v;
 }

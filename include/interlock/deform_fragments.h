@@ -1,0 +1,60 @@
+// deform_fragments.h — stage 4: remesh, then push tiny and disconnected fragments out of
+// their voxels with the paper's Eq. (1), then re-sample (paper §4, Figure 4).
+//
+// For every undesired voxel (tiny, or more than one connected piece), each fragment to
+// remove (all of a tiny voxel's content; every piece but the largest of a disconnected
+// voxel) is moved iteratively:
+//     V <- V - alpha * (2r - |V - Vc|) * N     for every vertex V with |V - Vc| < 2r,
+// with Vc, N, r the centroid, mean outward normal and bounding radius of the surface
+// triangles that bound the fragment, recomputed every iteration, until the fragment is gone
+// from its voxel. Before that, the surface around the undesired voxels is remeshed
+// (CGAL isotropic remeshing) to triangles about one sample spacing long, so the motion
+// stays local. Rounds of (find undesired voxels, deform, re-sample) repeat until none is
+// left or the round budget ends.
+// Postconditions: the mesh is closed, manifold, and free of self-intersections (checked
+// around every moved vertex); the VoxelGrid is the analysis of the deformed mesh.
+// Fails: ErrorCode::GeometryFailure when remeshing fails or the deformation would
+// self-intersect.
+#pragma once
+
+#include <cstdint>
+
+#include "interlock/grid.h"
+#include "interlock/mesh.h"
+#include "interlock/result.h"
+#include "interlock/sample_voxels.h"
+
+namespace interlock {
+
+struct DeformOptions {
+  bool enabled = true;
+  double alpha = 0.01;          ///< Eq. (1) step factor (paper: 0.01)
+  int max_iterations = 400;     ///< per fragment
+  int max_rounds = 6;           ///< deform + re-sample rounds
+  double remesh_edge_samples = 2.0;  ///< target edge length, in sample spacings (h / K)
+  int remesh_iterations = 2;
+};
+
+struct DeformReport {
+  int64_t tiny_before = 0, disconnected_before = 0;
+  int64_t tiny_after = 0, disconnected_after = 0;
+  int64_t faces_remeshed = 0;   ///< input faces replaced by remeshing
+  int64_t faces_after = 0;      ///< faces of the deformed mesh
+  int64_t fragments_moved = 0;
+  int64_t iterations = 0;       ///< Eq. (1) steps in all
+  int rounds = 0;
+  double max_displacement_mm = 0;      ///< farthest deformed vertex from the input surface
+  double max_displacement_voxels = 0;  ///< the same in voxel sizes
+  double seconds_remesh = 0, seconds_deform = 0, seconds_resample = 0, seconds_check = 0;
+};
+
+struct DeformedModel {
+  TriMesh mesh;
+  VoxelGrid grid;
+  DeformReport report;
+};
+
+Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const DeformOptions& options,
+                                       const SampleOptions& sample_options);
+
+}  // namespace interlock

@@ -1,0 +1,325 @@
+// deform_fragments.cpp — Eq. (1) of the paper, voxel by voxel, with local re-sampling.
+#include "interlock/deform_fragments.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "cgal/surface_ops.h"
+#include "interlock/timer.h"
+#include "detail/ray_parity.h"
+#include "detail/voxel_components.h"
+
+namespace interlock {
+namespace {
+
+/// Triangles per voxel column and vertices per voxel, valid while no vertex has moved more
+/// than `margin` since they were built.
+class SpatialIndex {
+ public:
+  SpatialIndex(const TriMesh& mesh, const GridSpec& spec, double margin) : spec_(spec), margin_(margin) {
+    const int nx = spec.dims[0], ny = spec.dims[1];
+    columns_.assign(size_t(nx) * ny, {});
+    const double h = spec.voxel_size;
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+      const auto& t = mesh.triangles[f];
+      double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+      for (int32_t v : t)
+        for (int a = 0; a < 2; ++a) {
+          lo[a] = std::min(lo[a], mesh.vertices[size_t(v)][a]);
+          hi[a] = std::max(hi[a], mesh.vertices[size_t(v)][a]);
+        }
+      const int x0 = std::max(0, int(std::floor((lo[0] - margin - spec.origin.x) / h)));
+      const int x1 = std::min(nx - 1, int(std::floor((hi[0] + margin - spec.origin.x) / h)));
+      const int y0 = std::max(0, int(std::floor((lo[1] - margin - spec.origin.y) / h)));
+      const int y1 = std::min(ny - 1, int(std::floor((hi[1] + margin - spec.origin.y) / h)));
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) columns_[size_t(y * nx + x)].push_back(int32_t(f));
+    }
+    const int64_t cells = spec.cell_count();
+    vertex_start_.assign(size_t(cells + 1), 0);
+    std::vector<int64_t> cell_of(mesh.vertices.size());
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+      cell_of[v] = cell_containing(mesh.vertices[v]);
+      ++vertex_start_[size_t(cell_of[v] + 1)];
+    }
+    for (int64_t c = 0; c < cells; ++c) vertex_start_[size_t(c + 1)] += vertex_start_[size_t(c)];
+    vertices_.resize(mesh.vertices.size());
+    std::vector<int64_t> fill(vertex_start_.begin(), vertex_start_.end() - 1);
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) vertices_[size_t(fill[size_t(cell_of[v])]++)] = int32_t(v);
+  }
+  const std::vector<int32_t>& column(int x, int y) const { return columns_[size_t(y * spec_.dims[0] + x)]; }
+  double margin() const { return margin_; }
+  /// Every vertex within `radius` (+ margin) of `c`, as indexed.
+  template <class F>
+  void for_vertices_near(Vec3 c, double radius, F&& f) const {
+    const double h = spec_.voxel_size, r = radius + margin_;
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(0, int(std::floor((c[a] - r - spec_.origin[a]) / h)));
+      hi[a] = std::min(spec_.dims[size_t(a)] - 1, int(std::floor((c[a] + r - spec_.origin[a]) / h)));
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x) {
+          const int64_t cell = spec_.cell_index(x, y, z);
+          for (int64_t k = vertex_start_[size_t(cell)]; k < vertex_start_[size_t(cell + 1)]; ++k) f(vertices_[size_t(k)]);
+        }
+  }
+
+ private:
+  int64_t cell_containing(Vec3 p) const {
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(int(std::floor((p[a] - spec_.origin[a]) / spec_.voxel_size)), 0, spec_.dims[size_t(a)] - 1);
+    return spec_.cell_index(c[0], c[1], c[2]);
+  }
+  GridSpec spec_;
+  double margin_;
+  std::vector<std::vector<int32_t>> columns_;
+  std::vector<int64_t> vertex_start_;
+  std::vector<int32_t> vertices_;
+};
+
+/// The solid lattice points of one voxel and their connected pieces.
+struct LocalShape {
+  std::vector<uint8_t> solid;
+  std::vector<int32_t> label;
+  std::vector<int64_t> piece_size;
+  bool any_inside = false;
+  int pieces() const { return int(piece_size.size()); }
+};
+
+LocalShape sample_voxel(const TriMesh& mesh, const SpatialIndex& index, const GridSpec& spec, int x, int y, int z) {
+  const int k = spec.subsamples_per_axis, n = k + 1;
+  detail::LatticeBlock block;
+  block.i = {int64_t(x) * k, int64_t(x) * k + k};
+  block.j = {int64_t(y) * k, int64_t(y) * k + k};
+  block.k = {int64_t(z) * k, int64_t(z) * k + k};
+  const std::vector<SampleState> states = detail::sample_lattice_block(mesh, &index.column(x, y), spec, block);
+  LocalShape s;
+  s.solid.resize(states.size());
+  for (size_t p = 0; p < states.size(); ++p) {
+    s.solid[p] = states[p] != SampleState::Outside;
+    s.any_inside = s.any_inside || states[p] == SampleState::Inside;
+  }
+  if (!s.any_inside) std::fill(s.solid.begin(), s.solid.end(), 0);  // only touching: empty
+  const int count = detail::label_components(s.solid, n, s.label);
+  s.piece_size.assign(size_t(count), 0);
+  for (int32_t l : s.label)
+    if (l >= 0) ++s.piece_size[size_t(l)];
+  return s;
+}
+
+struct Fragment {
+  Vec3 centroid, normal;
+  double radius = 0;
+  bool valid = false;
+};
+
+/// Vc, N and r of the surface around the lattice points `in_piece` of voxel (x, y, z).
+Fragment describe_fragment(const TriMesh& mesh, const SpatialIndex& index, const GridSpec& spec, int x, int y, int z,
+                           const std::vector<uint8_t>& in_piece) {
+  const int k = spec.subsamples_per_axis, n = k + 1;
+  const double s = spec.sample_spacing();
+  const Vec3 base = spec.cell_min(x, y, z);
+  auto near_piece = [&](Vec3 p) {
+    const int a = int(std::lround((p.x - base.x) / s)), b = int(std::lround((p.y - base.y) / s)),
+              c = int(std::lround((p.z - base.z) / s));
+    for (int dc = -1; dc <= 1; ++dc)
+      for (int db = -1; db <= 1; ++db)
+        for (int da = -1; da <= 1; ++da) {
+          const int aa = a + da, bb = b + db, cc = c + dc;
+          if (aa < 0 || bb < 0 || cc < 0 || aa >= n || bb >= n || cc >= n) continue;
+          if (in_piece[size_t((cc * n + bb) * n + aa)]) return true;
+        }
+    return false;
+  };
+  Fragment fr;
+  double area_sum = 0;
+  Vec3 weighted_centroid, weighted_normal;
+  std::vector<int32_t> related;
+  const double z_lo = base.z - s, z_hi = base.z + spec.voxel_size + s;
+  // Pass 0: faces centred in this voxel next to the piece's lattice points (the fragment's
+  // own surface). Pass 1, when a fragment sits at a voxel edge or corner and its faces are
+  // centred in the neighbours: any face with a corner or centre next to the piece.
+  for (int pass = 0; pass < 2 && related.empty(); ++pass) {
+    for (int32_t f : index.column(x, y)) {
+      const auto& t = mesh.triangles[size_t(f)];
+      const Vec3 &A = mesh.vertices[size_t(t[0])], &B = mesh.vertices[size_t(t[1])], &C = mesh.vertices[size_t(t[2])];
+      if (std::max({A.z, B.z, C.z}) < z_lo || std::min({A.z, B.z, C.z}) > z_hi) continue;  // far along the column
+      const Vec3 centroid = (A + B + C) * (1.0 / 3.0);
+      if (pass == 0) {
+        const Vec3 rel = centroid - base;
+        const double lo = -0.5 * s, hi = spec.voxel_size + 0.5 * s;
+        if (rel.x < lo || rel.y < lo || rel.z < lo || rel.x > hi || rel.y > hi || rel.z > hi) continue;
+        if (!near_piece(centroid)) continue;
+      } else if (!near_piece(centroid) && !near_piece(A) && !near_piece(B) && !near_piece(C)) {
+        continue;
+      }
+      const Vec3 cr = cross(B - A, C - A);
+      const double area = 0.5 * norm(cr);
+      area_sum += area;
+      weighted_centroid = weighted_centroid + centroid * area;
+      weighted_normal = weighted_normal + cr * 0.5;
+      related.push_back(f);
+    }
+  }
+  if (area_sum <= 0 || norm(weighted_normal) <= 0) return fr;
+  fr.centroid = weighted_centroid * (1.0 / area_sum);
+  fr.normal = weighted_normal * (1.0 / norm(weighted_normal));
+  for (int32_t f : related)
+    for (int32_t v : mesh.triangles[size_t(f)]) fr.radius = std::max(fr.radius, norm(mesh.vertices[size_t(v)] - fr.centroid));
+  fr.valid = fr.radius > 0;
+  return fr;
+}
+
+std::vector<CellIndex> undesired_cells(const VoxelGrid& grid) {
+  std::vector<CellIndex> out;
+  for (size_t c = 0; c < grid.cells.size(); ++c)
+    if (grid.cells[c].undesired()) out.push_back(CellIndex(c));
+  return out;
+}
+
+/// Faces touching the undesired voxels or their 26 neighbours, longer than `max_edge`.
+std::vector<int32_t> faces_to_remesh(const TriMesh& mesh, const GridSpec& spec, const std::vector<CellIndex>& cells,
+                                     double max_edge) {
+  std::vector<uint8_t> near(size_t(spec.cell_count()), 0);
+  for (CellIndex c : cells) {
+    const auto xyz = spec.cell_coords(c);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = xyz[0] + dx, y = xyz[1] + dy, z = xyz[2] + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= spec.dims[0] || y >= spec.dims[1] || z >= spec.dims[2]) continue;
+          near[size_t(spec.cell_index(x, y, z))] = 1;
+        }
+  }
+  std::vector<int32_t> out;
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    bool touches = false;
+    double longest = 0;
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 p = mesh.vertices[size_t(t[size_t(c)])];
+      longest = std::max(longest, norm(mesh.vertices[size_t(t[size_t((c + 1) % 3)])] - p));
+      int q[3];
+      for (int a = 0; a < 3; ++a)
+        q[a] = std::clamp(int(std::floor((p[a] - spec.origin[a]) / spec.voxel_size)), 0, spec.dims[size_t(a)] - 1);
+      touches = touches || near[size_t(spec.cell_index(q[0], q[1], q[2]))];
+    }
+    if (touches && longest > max_edge) out.push_back(int32_t(f));
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const DeformOptions& options,
+                                       const SampleOptions& sample_options) {
+  DeformedModel out;
+  DeformReport& rep = out.report;
+  rep.tiny_before = grid.count_tiny();
+  rep.disconnected_before = grid.count_disconnected();
+  const GridSpec spec = grid.spec;
+  const double h = spec.voxel_size;
+  const TriMesh input = mesh;
+  std::vector<uint8_t> moved(mesh.vertices.size(), 0);
+  std::vector<CellIndex> todo = undesired_cells(grid);
+  if (!options.enabled || todo.empty()) {
+    rep.tiny_after = rep.tiny_before;
+    rep.disconnected_after = rep.disconnected_before;
+    rep.faces_after = int64_t(mesh.triangles.size());
+    out.mesh = std::move(mesh);
+    out.grid = std::move(grid);
+    return out;
+  }
+  const int k = spec.subsamples_per_axis, n = k + 1;
+  const double target_edge = options.remesh_edge_samples * spec.sample_spacing();
+  for (int round = 0; round < options.max_rounds && !todo.empty(); ++round) {
+    rep.rounds = round + 1;
+    // Fine, regular triangles around the voxels to fix, so Eq. (1) moves only local surface.
+    Stopwatch watch;
+    const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, todo, 1.5 * target_edge);
+    if (!coarse.empty()) {
+      auto remeshed = cgal::remesh_isotropic(mesh, coarse, target_edge, options.remesh_iterations);
+      if (!remeshed) return remeshed.error();
+      rep.faces_remeshed += int64_t(coarse.size());
+      mesh = std::move(remeshed).value();
+      moved.assign(mesh.vertices.size(), 0);  // indices changed; displacement is measured geometrically
+    }
+    rep.seconds_remesh += watch.lap();
+    auto index = std::make_unique<SpatialIndex>(mesh, spec, 0.5 * h);
+    double drift = 0;  // bound on any vertex's motion since `index` was built
+    for (CellIndex cell : todo) {
+      const auto xyz = spec.cell_coords(cell);
+      const bool tiny = grid.cells[size_t(cell)].tiny;
+      for (int it = 0; it < options.max_iterations; ++it) {
+        if (drift > index->margin()) {
+          index = std::make_unique<SpatialIndex>(mesh, spec, 0.5 * h);
+          drift = 0;
+        }
+        LocalShape local = sample_voxel(mesh, *index, spec, xyz[0], xyz[1], xyz[2]);
+        if (local.pieces() == 0) break;            // the fragment is gone: the voxel is empty
+        if (!tiny && local.pieces() <= 1) break;   // one piece left: connected
+        // The piece to push out: everything of a tiny voxel, else the smallest piece.
+        int victim = -1;
+        if (!tiny) {
+          victim = 0;
+          for (int p = 1; p < local.pieces(); ++p)
+            if (local.piece_size[size_t(p)] < local.piece_size[size_t(victim)]) victim = p;
+        }
+        std::vector<uint8_t> in_piece(size_t(n) * n * n, 0);
+        for (size_t p = 0; p < in_piece.size(); ++p)
+          in_piece[p] = local.label[p] >= 0 && (victim < 0 || local.label[p] == victim);
+        const Fragment fr = describe_fragment(mesh, *index, spec, xyz[0], xyz[1], xyz[2], in_piece);
+        if (!fr.valid) break;
+        if (it == 0) ++rep.fragments_moved;
+        ++rep.iterations;
+        const double reach = 2 * fr.radius;
+        double step_max = 0;
+        index->for_vertices_near(fr.centroid, reach, [&](int32_t v) {
+          Vec3& p = mesh.vertices[size_t(v)];
+          const double dist = norm(p - fr.centroid);
+          if (dist >= reach) return;
+          const double step = options.alpha * (reach - dist);
+          p = p - fr.normal * step;
+          moved[size_t(v)] = 1;
+          step_max = std::max(step_max, step);
+        });
+        drift += step_max;
+      }
+    }
+    rep.seconds_deform += watch.lap();
+    grid = sample_voxels(mesh, spec, sample_options);
+    todo = undesired_cells(grid);
+    rep.seconds_resample += watch.lap();
+  }
+  Stopwatch check_watch;
+  rep.tiny_after = grid.count_tiny();
+  rep.disconnected_after = grid.count_disconnected();
+  rep.faces_after = int64_t(mesh.triangles.size());
+
+  // The deformed surface must still be a valid solid: check every face near a moved vertex.
+  std::vector<int32_t> touched;
+  std::vector<Vec3> moved_points;
+  for (size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (moved[v]) moved_points.push_back(mesh.vertices[v]);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int32_t v : mesh.triangles[f])
+      if (moved[size_t(v)]) {
+        touched.push_back(int32_t(f));
+        break;
+      }
+  if (!touched.empty() && cgal::does_self_intersect_near(mesh, touched))
+    return make_error(ErrorCode::GeometryFailure,
+                      "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)");
+  rep.max_displacement_mm = cgal::max_distance_to_surface(input, moved_points);
+  rep.max_displacement_voxels = rep.max_displacement_mm / h;
+  rep.seconds_check = check_watch.seconds();
+  out.mesh = std::move(mesh);
+  out.grid = std::move(grid);
+  return out;
+}
+
+}  // namespace interlock
