@@ -25,7 +25,10 @@ add_library(interlock_core STATIC
   stages/choose_grid.cpp
   stages/classify_voxels.cpp
   stages/load_mesh.cpp
-  stages/mesh_report_json.cpp)
+  stages/mesh_report_json.cpp
+  stages/dump_voxels.cpp
+  pipeline.cpp
+  pipeline_report_json.cpp)
 target_include_directories(interlock_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_core PUBLIC Threads::Threads
   PRIVATE interlock_io interlock_cgal nlohmann_json::nlohmann_json)

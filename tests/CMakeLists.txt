@@ -14,8 +14,11 @@ add_executable(interlock_unit_tests
   unit/load_mesh_test.cpp
   unit/readers_test.cpp
   unit/topology_test.cpp
-  unit/sample_voxels_test.cpp)
-target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support GTest::gtest_main)
+  unit/sample_voxels_test.cpp
+  unit/deform_fragments_test.cpp
+  unit/classify_voxels_test.cpp
+  unit/choose_grid_test.cpp)
+target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support interlock_cgal GTest::gtest_main)
 interlock_target_flags(interlock_unit_tests)
 gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -23,6 +26,7 @@ gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 add_executable(interlock_data_tests
   data/models_test.cpp
   data/ray_parity_oracle_test.cpp
+  data/voxelize_models_test.cpp
   cli/cli_test.cpp)
 target_link_libraries(interlock_data_tests PRIVATE interlock_test_support interlock_cli interlock_cgal nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(interlock_data_tests interlock)

@@ -41,6 +41,7 @@ struct DeformReport {
   int64_t faces_remeshed = 0;   ///< input faces replaced by remeshing
   int64_t faces_after = 0;      ///< faces of the deformed mesh
   int64_t fragments_moved = 0;
+  int64_t fragments_reverted = 0;  ///< undone: the motion would have folded the surface
   int64_t iterations = 0;       ///< Eq. (1) steps in all
   int rounds = 0;
   double max_displacement_mm = 0;      ///< farthest deformed vertex from the input surface

@@ -128,6 +128,24 @@ Result<RepairedMesh> repair_self_intersections(const TriMesh& mesh) {
   return out;
 }
 
+struct SurfaceChecker::Impl {
+  Mesh mesh;
+};
+
+SurfaceChecker::SurfaceChecker(const TriMesh& mesh) : impl_(new Impl) { to_surface_mesh(mesh, impl_->mesh); }
+SurfaceChecker::~SurfaceChecker() { delete impl_; }
+
+void SurfaceChecker::set_point(int32_t vertex, Vec3 p) {
+  impl_->mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(vertex))) = Point(p.x, p.y, p.z);
+}
+
+bool SurfaceChecker::any_intersection(const std::vector<int32_t>& faces) const {
+  std::vector<Mesh::Face_index> range;
+  range.reserve(faces.size());
+  for (int32_t f : faces) range.push_back(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+  return PMP::does_self_intersect(range, impl_->mesh);
+}
+
 bool does_self_intersect(const TriMesh& mesh) {
   Mesh m;
   if (!to_surface_mesh(mesh, m)) return true;

@@ -31,6 +31,23 @@ struct RepairedMesh {
 /// and free of self-intersections; otherwise ErrorCode::InvalidInput.
 Result<RepairedMesh> repair_self_intersections(const TriMesh& mesh);
 
+/// A CGAL copy of a mesh kept alive while its vertices move, for repeated local
+/// self-intersection checks without rebuilding (vertex and face indices match the TriMesh).
+class SurfaceChecker {
+ public:
+  explicit SurfaceChecker(const TriMesh& mesh);
+  ~SurfaceChecker();
+  SurfaceChecker(const SurfaceChecker&) = delete;
+  SurfaceChecker& operator=(const SurfaceChecker&) = delete;
+  void set_point(int32_t vertex, Vec3 p);
+  /// Whether any two of the listed faces intersect (other than along shared edges/vertices).
+  bool any_intersection(const std::vector<int32_t>& faces) const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
 /// Whether the mesh has any self-intersecting face pair (precondition as above).
 bool does_self_intersect(const TriMesh& mesh);
 

@@ -6,6 +6,7 @@
 #include "cli/print_report.h"
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_report_json.h"
+#include "interlock/pipeline.h"
 
 namespace interlock {
 void detail_assert_fail(const char* file, int line, const char* cond, const char* msg) {
@@ -32,19 +33,33 @@ int run(int argc, char** argv) {
     std::cout << "interlock " << INTERLOCK_VERSION << "\n";
     return 0;
   }
-  MeshCheck check = check_mesh_file(opts.input, opts.load);
-  if (!opts.quiet)
-    for (const std::string& w : check.report.warnings)
-      std::cerr << "warning: " << check.report.path << ": " << w << "\n";
-  // --check reports on any input; otherwise stdout carries results only on success.
-  if (opts.check || !check.error) {
+  if (opts.check) {
+    MeshCheck check = check_mesh_file(opts.pipeline.input, opts.pipeline.load);
+    if (!opts.quiet)
+      for (const std::string& w : check.report.warnings)
+        std::cerr << "warning: " << check.report.path << ": " << w << "\n";
     if (opts.json) std::cout << mesh_report_json(check.report) << "\n";
     else cli::print_mesh_report(std::cout, check.report);
+    if (check.error) {
+      std::cerr << "error: " << check.error->message << "\n";
+      return exit_code(check.error->code);
+    }
+    return 0;
   }
-  if (check.error) {
-    std::cerr << "error: " << check.error->message << "\n";
-    return exit_code(check.error->code);
+  // Progress: a line for every stage that took more than a second.
+  auto progress = [&](const StageTime& t) {
+    if (!opts.quiet && t.seconds > 1.0) std::cerr << "interlock: " << t.stage << " done in " << t.seconds << " s\n";
+  };
+  auto result = run_pipeline(opts.pipeline, progress);
+  if (!result) {
+    std::cerr << "error: " << result.error().message << "\n";
+    return exit_code(result.error().code);
   }
+  if (!opts.quiet)
+    for (const std::string& w : result.value().input.warnings)
+      std::cerr << "warning: " << result.value().input.path << ": " << w << "\n";
+  if (opts.json) std::cout << pipeline_report_json(result.value(), opts.pipeline) << "\n";
+  else cli::print_pipeline_summary(std::cout, result.value());
   return 0;
 }
 

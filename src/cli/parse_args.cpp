@@ -12,6 +12,7 @@ struct Parser {
   CliOptions opts;
   std::string unit = "mm";
   bool no_repair = false;
+  bool no_deform = false;
 
   Parser() {
     app.set_help_flag();  // our own --help text, see help_text.cpp
@@ -21,10 +22,21 @@ struct Parser {
     app.add_flag("--check", opts.check);
     app.add_flag("--json", opts.json);
     app.add_flag("-q,--quiet", opts.quiet);
+    PipelineOptions& p = opts.pipeline;
     app.add_option("--unit", unit);
-    app.add_option("--scale", opts.load.scale);
+    app.add_option("--scale", p.load.scale);
     app.add_flag("--no-repair", no_repair);
-    app.add_option("input", opts.input);
+    app.add_option("--resolution", p.grid.resolution);
+    app.add_option("--voxel-size", p.grid.voxel_size_mm);
+    app.add_option("--subsamples", p.grid.subsamples_per_axis);
+    app.add_option("--size-trials", p.grid.size_trials);
+    app.add_option("--seed", p.grid.seed);
+    app.add_option("--tiny-volume", p.grid.sample.tiny_volume);
+    app.add_option("--internal-min-volume", p.classify.internal_min_volume);
+    app.add_option("--tiny-contact", p.classify.tiny_contact);
+    app.add_flag("--no-deform", no_deform);
+    app.add_option("--dump-dir", p.dump_dir);
+    app.add_option("input", p.input);
   }
 };
 
@@ -52,11 +64,22 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   auto unit = parse_unit(p.unit);
   if (!unit)
     return make_error(ErrorCode::InvalidArgument, "--unit must be one of mm, cm, m, in (got '" + p.unit + "')");
-  opts.load.unit = *unit;
-  if (!std::isfinite(opts.load.scale) || opts.load.scale <= 0)
-    return make_error(ErrorCode::InvalidArgument, "--scale must be a positive finite number");
-  opts.load.repair = !p.no_repair;
-  if (opts.input.empty()) return make_error(ErrorCode::InvalidArgument, "no input file given (see --help)");
+  PipelineOptions& po = opts.pipeline;
+  po.load.unit = *unit;
+  auto bad = [](const std::string& what) { return make_error(ErrorCode::InvalidArgument, what); };
+  if (!std::isfinite(po.load.scale) || po.load.scale <= 0) return bad("--scale must be a positive finite number");
+  po.load.repair = !p.no_repair;
+  po.deform.enabled = !p.no_deform;
+  if (po.grid.resolution < 2 || po.grid.resolution > 1000) return bad("--resolution must be between 2 and 1000");
+  if (!(po.grid.voxel_size_mm >= 0) || !std::isfinite(po.grid.voxel_size_mm))
+    return bad("--voxel-size must be a positive number of mm");
+  if (po.grid.subsamples_per_axis < 1 || po.grid.subsamples_per_axis > 16) return bad("--subsamples must be between 1 and 16");
+  if (po.grid.size_trials < 1 || po.grid.size_trials > 1000) return bad("--size-trials must be between 1 and 1000");
+  auto fraction = [](double v) { return std::isfinite(v) && v >= 0 && v <= 1; };
+  if (!fraction(po.grid.sample.tiny_volume)) return bad("--tiny-volume must be between 0 and 1");
+  if (!fraction(po.classify.internal_min_volume)) return bad("--internal-min-volume must be between 0 and 1");
+  if (!fraction(po.classify.tiny_contact)) return bad("--tiny-contact must be between 0 and 1");
+  if (po.input.empty()) return bad("no input file given (see --help)");
   return opts;
 }
 

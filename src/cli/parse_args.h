@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "interlock/load_mesh.h"
+#include "interlock/pipeline.h"
 #include "interlock/result.h"
 
 namespace interlock::cli {
@@ -15,8 +16,7 @@ struct CliOptions {
   bool check = false;  ///< load, validate, print the input report, stop
   bool json = false;   ///< report as JSON on stdout
   bool quiet = false;  ///< no warnings or progress on stderr
-  std::string input;
-  LoadOptions load;
+  PipelineOptions pipeline;  ///< input path and every stage's options
 };
 
 /// Parses argv; unknown options and bad values are ErrorCode::InvalidArgument.

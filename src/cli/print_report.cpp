@@ -36,4 +36,34 @@ void print_mesh_report(std::ostream& out, const MeshReport& r) {
   out << "verdict      " << r.verdict << "\n";
 }
 
+void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
+  const MeshReport& in = r.input;
+  const Vec3 s = in.bbox_mm.size();
+  out << "input        " << in.path << " (" << in.format << "): " << in.vertices << " vertices, " << in.triangles
+      << " faces, " << fixed(in.volume_mm3) << " mm^3, " << fixed(s.x) << " x " << fixed(s.y) << " x " << fixed(s.z)
+      << " mm" << (in.verdict == "ok" ? "" : ", " + in.verdict) << "\n";
+  out << "grid         " << r.grid.dims[0] << " x " << r.grid.dims[1] << " x " << r.grid.dims[2] << " voxels of "
+      << fixed(r.grid.voxel_size, 4) << " mm, " << r.grid.subsamples_per_axis << " subsamples per edge (trial "
+      << r.chosen_trial + 1 << " of " << r.grid_trials << ")\n";
+  const VoxelCounts& b = r.before_deformation;
+  out << "voxelized    " << b.total << " voxels: " << b.full << " full, " << b.partial << " partial, " << b.tiny
+      << " tiny, " << b.disconnected << " disconnected\n";
+  const DeformReport& d = r.deformation;
+  out << "deformed     " << d.fragments_moved << " fragments in " << d.iterations << " steps over " << d.rounds
+      << " rounds; max displacement " << fixed(d.max_displacement_mm, 4) << " mm (" << fixed(d.max_displacement_voxels)
+      << " voxel); " << d.faces_remeshed << " faces remeshed\n";
+  const VoxelCounts& a = r.after_deformation;
+  out << "voxels       " << a.total << " voxels: " << a.full << " full, " << a.internal << " internal, " << a.boundary
+      << " boundary; " << a.tiny << " tiny, " << a.disconnected << " disconnected\n";
+  out << "shape graph  " << r.shape_edges[3] << " strong, " << r.shape_edges[2] << " normal, " << r.shape_edges[1]
+      << " weak, " << r.shape_edges[0] << " none\n";
+  out << "time        ";
+  double total = 0;
+  for (const StageTime& t : r.timings) {
+    out << " " << t.stage << " " << fixed(t.seconds) << " s,";
+    total += t.seconds;
+  }
+  out << " total " << fixed(total) << " s; peak memory " << r.peak_rss_kib / 1024 << " MiB\n";
+}
+
 }  // namespace interlock::cli

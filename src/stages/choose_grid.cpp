@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "interlock/parallel.h"
 #include "interlock/random.h"
 
 namespace interlock {
@@ -18,8 +19,9 @@ Result<GridChoice> choose_grid(const TriMesh& mesh, const GridOptions& options) 
     return make_error(ErrorCode::InvalidArgument, "--resolution must be at least 1");
   if (options.size_trials < 1) return make_error(ErrorCode::InvalidArgument, "--size-trials must be at least 1");
   Rng rng(options.seed ^ 0x6772696473ull);  // "grids": a stream of its own
-  GridChoice best;
-  int64_t best_undesired = -1, best_full = -1;
+  // Draw every candidate first (one random stream, in order), evaluate them in parallel,
+  // then pick in order: the result does not depend on the number of threads.
+  std::vector<GridSpec> specs;
   for (int t = 0; t < options.size_trials; ++t) {
     GridSpec spec;
     spec.subsamples_per_axis = options.subsamples_per_axis;
@@ -42,8 +44,15 @@ Result<GridChoice> choose_grid(const TriMesh& mesh, const GridOptions& options) 
                             " subsamples need " + std::to_string(int64_t(points)) +
                             " lattice points (limit " + std::to_string(kMaxLatticePoints) +
                             "); lower --resolution or --subsamples");
-    VoxelGrid grid = sample_voxels(mesh, spec, options.sample);
-    GridTrial trial{spec, grid.count_tiny(), grid.count_disconnected(), grid.count(VoxelType::Full),
+    specs.push_back(spec);
+  }
+  std::vector<VoxelGrid> grids(specs.size());
+  parallel_for(specs.size(), [&](size_t t) { grids[t] = sample_voxels(mesh, specs[t], options.sample); });
+  GridChoice best;
+  int64_t best_undesired = -1, best_full = -1;
+  for (size_t t = 0; t < specs.size(); ++t) {
+    const VoxelGrid& grid = grids[t];
+    GridTrial trial{specs[t], grid.count_tiny(), grid.count_disconnected(), grid.count(VoxelType::Full),
                     grid.count_nonempty()};
     best.trials.push_back(trial);
     const int64_t undesired = trial.tiny + trial.disconnected;
@@ -51,11 +60,11 @@ Result<GridChoice> choose_grid(const TriMesh& mesh, const GridOptions& options) 
     if (best_undesired < 0 || undesired < best_undesired || (undesired == best_undesired && trial.full > best_full)) {
       best_undesired = undesired;
       best_full = trial.full;
-      best.spec = spec;
-      best.grid = std::move(grid);
-      best.chosen_trial = t;
+      best.chosen_trial = int(t);
     }
   }
+  best.spec = specs[size_t(best.chosen_trial)];
+  best.grid = std::move(grids[size_t(best.chosen_trial)]);
   return best;
 }
 

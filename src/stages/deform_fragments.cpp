@@ -49,6 +49,12 @@ class SpatialIndex {
     for (size_t v = 0; v < mesh.vertices.size(); ++v) vertices_[size_t(fill[size_t(cell_of[v])]++)] = int32_t(v);
   }
   const std::vector<int32_t>& column(int x, int y) const { return columns_[size_t(y * spec_.dims[0] + x)]; }
+  /// Vertices indexed in one cell.
+  template <class F>
+  void for_vertices_in(int64_t cell, F&& f) const {
+    for (int64_t k = vertex_start_[size_t(cell)]; k < vertex_start_[size_t(cell + 1)]; ++k) f(vertices_[size_t(k)]);
+  }
+  int64_t cell_of(Vec3 p) const { return cell_containing(p); }
   double margin() const { return margin_; }
   /// Every vertex within `radius` (+ margin) of `c`, as indexed.
   template <class F>
@@ -181,34 +187,74 @@ std::vector<CellIndex> undesired_cells(const VoxelGrid& grid) {
   return out;
 }
 
-/// Faces touching the undesired voxels or their 26 neighbours, longer than `max_edge`.
+std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& spec, const std::vector<uint8_t>& marks);
+void mark_around(const GridSpec& spec, int64_t cell, std::vector<uint8_t>& marks);
+
+/// Every face that meets an undesired voxel or one of its 26 neighbours. All of them, not
+/// only the coarse ones: input meshes (decimated ones especially) hold slivers and nearly
+/// folded fans that Eq. (1)'s smallest push turns into self-intersections, and remeshing
+/// replaces them with regular triangles.
+/// Cells already remeshed (`done`) are skipped: their triangles are regular already.
 std::vector<int32_t> faces_to_remesh(const TriMesh& mesh, const GridSpec& spec, const std::vector<CellIndex>& cells,
-                                     double max_edge) {
+                                     std::vector<uint8_t>& done) {
   std::vector<uint8_t> near(size_t(spec.cell_count()), 0);
-  for (CellIndex c : cells) {
-    const auto xyz = spec.cell_coords(c);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = xyz[0] + dx, y = xyz[1] + dy, z = xyz[2] + dz;
-          if (x < 0 || y < 0 || z < 0 || x >= spec.dims[0] || y >= spec.dims[1] || z >= spec.dims[2]) continue;
-          near[size_t(spec.cell_index(x, y, z))] = 1;
-        }
+  for (CellIndex c : cells) mark_around(spec, c, near);
+  bool any = false;
+  for (size_t c = 0; c < near.size(); ++c) {
+    if (done[c]) near[c] = 0;
+    any = any || near[c];
+    done[c] = done[c] || near[c];
   }
+  return any ? faces_in_marked_cells(mesh, spec, near) : std::vector<int32_t>{};
+}
+
+/// Faces incident to each vertex (CSR), for the faces around a moved region.
+struct VertexFaces {
+  std::vector<int64_t> start;
+  std::vector<int32_t> faces;
+  explicit VertexFaces(const TriMesh& m) : start(m.vertices.size() + 1, 0) {
+    for (const auto& t : m.triangles)
+      for (int32_t v : t) ++start[size_t(v) + 1];
+    for (size_t v = 0; v < m.vertices.size(); ++v) start[v + 1] += start[v];
+    faces.resize(size_t(start.back()));
+    std::vector<int64_t> fill(start.begin(), start.end() - 1);
+    for (size_t f = 0; f < m.triangles.size(); ++f)
+      for (int32_t v : m.triangles[f]) faces[size_t(fill[size_t(v)]++)] = int32_t(f);
+  }
+};
+
+/// Marks `cell` and its 26 neighbours.
+void mark_around(const GridSpec& spec, int64_t cell, std::vector<uint8_t>& marks) {
+  const auto c = spec.cell_coords(CellIndex(cell));
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = c[0] + dx, y = c[1] + dy, z = c[2] + dz;
+        if (x < 0 || y < 0 || z < 0 || x >= spec.dims[0] || y >= spec.dims[1] || z >= spec.dims[2]) continue;
+        marks[size_t(spec.cell_index(x, y, z))] = 1;
+      }
+}
+
+/// Faces whose bounding box meets a marked cell.
+std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& spec, const std::vector<uint8_t>& marks) {
   std::vector<int32_t> out;
+  const double h = spec.voxel_size;
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto& t = mesh.triangles[f];
-    bool touches = false;
-    double longest = 0;
-    for (int c = 0; c < 3; ++c) {
-      const Vec3 p = mesh.vertices[size_t(t[size_t(c)])];
-      longest = std::max(longest, norm(mesh.vertices[size_t(t[size_t((c + 1) % 3)])] - p));
-      int q[3];
-      for (int a = 0; a < 3; ++a)
-        q[a] = std::clamp(int(std::floor((p[a] - spec.origin[a]) / spec.voxel_size)), 0, spec.dims[size_t(a)] - 1);
-      touches = touches || near[size_t(spec.cell_index(q[0], q[1], q[2]))];
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      double mn = INFINITY, mx = -INFINITY;
+      for (int32_t v : mesh.triangles[f]) {
+        mn = std::min(mn, mesh.vertices[size_t(v)][a]);
+        mx = std::max(mx, mesh.vertices[size_t(v)][a]);
+      }
+      lo[a] = std::clamp(int(std::floor((mn - spec.origin[a]) / h)), 0, spec.dims[size_t(a)] - 1);
+      hi[a] = std::clamp(int(std::floor((mx - spec.origin[a]) / h)), 0, spec.dims[size_t(a)] - 1);
     }
-    if (touches && longest > max_edge) out.push_back(int32_t(f));
+    bool hit = false;
+    for (int z = lo[2]; z <= hi[2] && !hit; ++z)
+      for (int y = lo[1]; y <= hi[1] && !hit; ++y)
+        for (int x = lo[0]; x <= hi[0] && !hit; ++x) hit = marks[size_t(spec.cell_index(x, y, z))];
+    if (hit) out.push_back(int32_t(f));
   }
   return out;
 }
@@ -224,7 +270,6 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   const GridSpec spec = grid.spec;
   const double h = spec.voxel_size;
   const TriMesh input = mesh;
-  std::vector<uint8_t> moved(mesh.vertices.size(), 0);
   std::vector<CellIndex> todo = undesired_cells(grid);
   if (!options.enabled || todo.empty()) {
     rep.tiny_after = rep.tiny_before;
@@ -236,24 +281,37 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   }
   const int k = spec.subsamples_per_axis, n = k + 1;
   const double target_edge = options.remesh_edge_samples * spec.sample_spacing();
+  std::vector<uint8_t> changed_cells(size_t(spec.cell_count()), 0);  // where the surface moved
+  std::vector<uint8_t> remeshed_cells(size_t(spec.cell_count()), 0);
+  // CGAL's copy of the mesh for the self-intersection checks, and the vertex-face incidence:
+  // rebuilt only when remeshing changes the connectivity.
+  std::unique_ptr<cgal::SurfaceChecker> checker;
+  std::unique_ptr<VertexFaces> incident;
   for (int round = 0; round < options.max_rounds && !todo.empty(); ++round) {
     rep.rounds = round + 1;
     // Fine, regular triangles around the voxels to fix, so Eq. (1) moves only local surface.
     Stopwatch watch;
-    const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, todo, 1.5 * target_edge);
+    const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, todo, remeshed_cells);
     if (!coarse.empty()) {
       auto remeshed = cgal::remesh_isotropic(mesh, coarse, target_edge, options.remesh_iterations);
       if (!remeshed) return remeshed.error();
       rep.faces_remeshed += int64_t(coarse.size());
       mesh = std::move(remeshed).value();
-      moved.assign(mesh.vertices.size(), 0);  // indices changed; displacement is measured geometrically
+      for (CellIndex c : todo) mark_around(spec, c, changed_cells);
+      checker.reset();
+    }
+    if (!checker) {
+      checker = std::make_unique<cgal::SurfaceChecker>(mesh);
+      incident = std::make_unique<VertexFaces>(mesh);
     }
     rep.seconds_remesh += watch.lap();
     auto index = std::make_unique<SpatialIndex>(mesh, spec, 0.5 * h);
+    std::vector<int64_t> stamp(mesh.vertices.size(), -1), face_stamp(mesh.triangles.size(), -1);
     double drift = 0;  // bound on any vertex's motion since `index` was built
     for (CellIndex cell : todo) {
       const auto xyz = spec.cell_coords(cell);
       const bool tiny = grid.cells[size_t(cell)].tiny;
+      std::vector<std::pair<int32_t, Vec3>> saved;  // first position of every vertex this cell moves
       for (int it = 0; it < options.max_iterations; ++it) {
         if (drift > index->margin()) {
           index = std::make_unique<SpatialIndex>(mesh, spec, 0.5 * h);
@@ -274,7 +332,6 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
           in_piece[p] = local.label[p] >= 0 && (victim < 0 || local.label[p] == victim);
         const Fragment fr = describe_fragment(mesh, *index, spec, xyz[0], xyz[1], xyz[2], in_piece);
         if (!fr.valid) break;
-        if (it == 0) ++rep.fragments_moved;
         ++rep.iterations;
         const double reach = 2 * fr.radius;
         double step_max = 0;
@@ -282,13 +339,47 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
           Vec3& p = mesh.vertices[size_t(v)];
           const double dist = norm(p - fr.centroid);
           if (dist >= reach) return;
+          if (stamp[size_t(v)] != cell) {
+            stamp[size_t(v)] = cell;
+            saved.emplace_back(v, p);
+          }
           const double step = options.alpha * (reach - dist);
           p = p - fr.normal * step;
-          moved[size_t(v)] = 1;
           step_max = std::max(step_max, step);
         });
         drift += step_max;
       }
+      if (saved.empty()) continue;
+      // Keep the motion only if the surface around it is still free of self-intersections;
+      // where a fold of nearly touching sheets would result, undo it.
+      std::vector<uint8_t> marks(size_t(spec.cell_count()), 0);
+      for (const auto& [v, p0] : saved) {
+        checker->set_point(v, mesh.vertices[size_t(v)]);
+        mark_around(spec, index->cell_of(mesh.vertices[size_t(v)]), marks);
+      }
+      std::vector<int32_t> around;
+      for (size_t c = 0; c < marks.size(); ++c) {
+        if (!marks[c]) continue;
+        index->for_vertices_in(int64_t(c), [&](int32_t v) {
+          for (int64_t q = incident->start[size_t(v)]; q < incident->start[size_t(v) + 1]; ++q) {
+            const int32_t f = incident->faces[size_t(q)];
+            if (face_stamp[size_t(f)] == cell) continue;
+            face_stamp[size_t(f)] = cell;
+            around.push_back(f);
+          }
+        });
+      }
+      if (checker->any_intersection(around)) {
+        for (const auto& [v, p0] : saved) {
+          mesh.vertices[size_t(v)] = p0;
+          checker->set_point(v, p0);
+        }
+        ++rep.fragments_reverted;
+        continue;
+      }
+      ++rep.fragments_moved;
+      for (size_t c = 0; c < marks.size(); ++c)
+        if (marks[c]) changed_cells[c] = 1;
     }
     rep.seconds_deform += watch.lap();
     grid = sample_voxels(mesh, spec, sample_options);
@@ -300,21 +391,21 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   rep.disconnected_after = grid.count_disconnected();
   rep.faces_after = int64_t(mesh.triangles.size());
 
-  // The deformed surface must still be a valid solid: check every face near a moved vertex.
-  std::vector<int32_t> touched;
-  std::vector<Vec3> moved_points;
-  for (size_t v = 0; v < mesh.vertices.size(); ++v)
-    if (moved[v]) moved_points.push_back(mesh.vertices[v]);
-  for (size_t f = 0; f < mesh.triangles.size(); ++f)
-    for (int32_t v : mesh.triangles[f])
-      if (moved[size_t(v)]) {
-        touched.push_back(int32_t(f));
-        break;
-      }
-  if (!touched.empty() && cgal::does_self_intersect_near(mesh, touched))
+  // The deformed surface must still be a valid solid: check every face that meets a cell
+  // where the surface was remeshed or moved (a face that could touch a changed face must).
+  const std::vector<int32_t> near_changes = faces_in_marked_cells(mesh, spec, changed_cells);
+  if (!near_changes.empty() && checker->any_intersection(near_changes))
     return make_error(ErrorCode::GeometryFailure,
                       "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)");
-  rep.max_displacement_mm = cgal::max_distance_to_surface(input, moved_points);
+  std::vector<uint8_t> seen(mesh.vertices.size(), 0);
+  std::vector<Vec3> changed_points;
+  for (int32_t f : near_changes)
+    for (int32_t v : mesh.triangles[size_t(f)])
+      if (!seen[size_t(v)]) {
+        seen[size_t(v)] = 1;
+        changed_points.push_back(mesh.vertices[size_t(v)]);
+      }
+  rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points);
   rep.max_displacement_voxels = rep.max_displacement_mm / h;
   rep.seconds_check = check_watch.seconds();
   out.mesh = std::move(mesh);

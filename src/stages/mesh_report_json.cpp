@@ -1,10 +1,10 @@
 #include "interlock/mesh_report_json.h"
 
-#include <nlohmann/json.hpp>
+#include "stages/report_json.h"
 
 namespace interlock {
 
-std::string mesh_report_json(const MeshReport& r, int indent) {
+nlohmann::ordered_json mesh_report_object(const MeshReport& r) {
   using nlohmann::ordered_json;
   const MeshDefects& d = r.defects;
   ordered_json defects = {
@@ -46,7 +46,9 @@ std::string mesh_report_json(const MeshReport& r, int indent) {
       {"valid", r.valid},
       {"verdict", r.verdict},
   };
-  return j.dump(indent);
+  return j;
 }
+
+std::string mesh_report_json(const MeshReport& r, int indent) { return mesh_report_object(r).dump(indent); }
 
 }  // namespace interlock

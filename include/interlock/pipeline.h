@@ -1,0 +1,67 @@
+// pipeline.h — the whole run, stage by stage, as the paper's Figure 2 lays it out.
+//
+//   load -> choose voxel size -> sample -> deform -> classify / graphs -> (extract -> attach
+//   -> seams -> clearance -> CSG -> write: later issues)
+//
+// Stages never print; the caller gets a StageEvent after each stage (for progress) and the
+// PipelineResult at the end.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "interlock/choose_grid.h"
+#include "interlock/classify_voxels.h"
+#include "interlock/deform_fragments.h"
+#include "interlock/load_mesh.h"
+#include "interlock/result.h"
+
+namespace interlock {
+
+struct PipelineOptions {
+  std::string input;
+  LoadOptions load;
+  GridOptions grid;
+  DeformOptions deform;
+  ClassifyOptions classify;
+  std::string dump_dir;  ///< when set, voxel classification and meshes are written there
+};
+
+struct StageTime {
+  std::string stage;
+  double seconds = 0;
+};
+
+/// Voxel counts at one point of the pipeline (the columns of the paper's Table 2).
+struct VoxelCounts {
+  int64_t total = 0, full = 0, partial = 0, tiny = 0, disconnected = 0;
+  int64_t internal = 0, boundary = 0;  ///< only after classification
+};
+
+struct PipelineResult {
+  MeshReport input;
+  GridSpec grid;
+  int grid_trials = 0, chosen_trial = 0;
+  VoxelCounts before_deformation, after_deformation;
+  DeformReport deformation;
+  int64_t shape_edges[4] = {0, 0, 0, 0};  ///< none, weak, normal, strong
+  std::vector<StageTime> timings;
+  int64_t peak_rss_kib = 0;
+  // The data the next stages consume.
+  TriMesh model;  ///< the deformed model, in mm
+  VoxelGrid voxels;
+  VoxelClasses classes;
+};
+
+using StageCallback = std::function<void(const StageTime&)>;
+
+Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage = {});
+
+/// The run report as JSON (what `interlock --json` prints).
+std::string pipeline_report_json(const PipelineResult& result, const PipelineOptions& options);
+
+/// Peak resident set size of this process so far, KiB (0 where unknown).
+int64_t peak_rss_kib();
+
+}  // namespace interlock

@@ -1,0 +1,86 @@
+// pipeline.cpp — the table of contents: reading it top to bottom is reading the method.
+#include "interlock/pipeline.h"
+
+#include <sys/resource.h>
+
+#include <filesystem>
+
+#include "interlock/timer.h"
+#include "stages/dump_voxels.h"
+
+namespace interlock {
+
+int64_t peak_rss_kib() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return int64_t(usage.ru_maxrss);  // Linux: KiB
+}
+
+namespace {
+
+VoxelCounts count(const VoxelGrid& grid) {
+  VoxelCounts c;
+  c.total = grid.count_nonempty();
+  c.full = grid.count(VoxelType::Full);
+  c.partial = grid.count(VoxelType::Partial);
+  c.tiny = grid.count_tiny();
+  c.disconnected = grid.count_disconnected();
+  return c;
+}
+
+}  // namespace
+
+Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
+  PipelineResult r;
+  Stopwatch watch;
+  auto done = [&](const char* stage) {
+    r.timings.push_back({stage, watch.lap()});
+    if (on_stage) on_stage(r.timings.back());
+  };
+
+  // 1. Load and check the input (closed, oriented, no self-intersections; mm).
+  INTERLOCK_TRY(LoadedMesh loaded, load_mesh(options.input, options.load));
+  r.input = loaded.report;
+  done("load");
+
+  // 2-3. Voxel size and placement with the fewest undesired partial voxels; K-subdivided
+  //      ray parity and the local shape of every voxel.
+  INTERLOCK_TRY(GridChoice choice, choose_grid(loaded.mesh, options.grid));
+  r.grid = choice.spec;
+  r.grid_trials = int(choice.trials.size());
+  r.chosen_trial = choice.chosen_trial;
+  r.before_deformation = count(choice.grid);
+  done("voxelize");
+  if (!options.dump_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.dump_dir, ec);
+    if (ec) return make_error(ErrorCode::OutputFailure, "cannot create --dump-dir " + options.dump_dir + ": " + ec.message());
+    Status st = dump_voxels(options.dump_dir + "/voxels_before.ply", choice.grid, nullptr);
+    if (!st) return st.error();
+  }
+
+  // 4. Remesh and deform tiny and disconnected fragments out of their voxels (Eq. 1).
+  INTERLOCK_TRY(DeformedModel deformed,
+                deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample));
+  r.deformation = deformed.report;
+  r.after_deformation = count(deformed.grid);
+  done("deform");
+
+  // 5. Internal and boundary voxels, shape connection graph.
+  r.classes = classify_voxels(deformed.grid, options.classify);
+  r.after_deformation.internal = r.classes.internal;
+  r.after_deformation.boundary = r.classes.boundary;
+  for (const ShapeEdge& e : r.classes.shape_graph) ++r.shape_edges[int(e.strength)];
+  r.model = std::move(deformed.mesh);
+  r.voxels = std::move(deformed.grid);
+  done("classify");
+  if (!options.dump_dir.empty()) {
+    Status st = dump_voxels(options.dump_dir + "/voxels.ply", r.voxels, &r.classes);
+    if (st) st = dump_mesh(options.dump_dir + "/deformed_model.ply", r.model);
+    if (!st) return st.error();
+  }
+  r.peak_rss_kib = peak_rss_kib();
+  return r;
+}
+
+}  // namespace interlock

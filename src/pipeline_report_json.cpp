@@ -1,0 +1,71 @@
+#include <nlohmann/json.hpp>
+
+#include "interlock/pipeline.h"
+#include "stages/report_json.h"
+
+namespace interlock {
+namespace {
+
+nlohmann::ordered_json counts(const VoxelCounts& c, bool classified) {
+  nlohmann::ordered_json j = {{"total", c.total},   {"full", c.full},
+                              {"partial", c.partial}, {"tiny", c.tiny},
+                              {"disconnected", c.disconnected}};
+  if (classified) {
+    j["internal"] = c.internal;
+    j["boundary"] = c.boundary;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions& o) {
+  using nlohmann::ordered_json;
+  const DeformReport& d = r.deformation;
+  ordered_json timings = ordered_json::object();
+  double total = 0;
+  for (const StageTime& t : r.timings) {
+    timings[t.stage] = t.seconds;
+    total += t.seconds;
+  }
+  timings["total"] = total;
+  ordered_json j = {
+      {"format", "interlock-report"},
+      {"version", 1},
+      {"input", mesh_report_object(r.input)},
+      {"options",
+       {{"resolution", o.grid.voxel_size_mm > 0 ? ordered_json(nullptr) : ordered_json(o.grid.resolution)},
+        {"voxel_size_mm", o.grid.voxel_size_mm > 0 ? ordered_json(o.grid.voxel_size_mm) : ordered_json(nullptr)},
+        {"subsamples", o.grid.subsamples_per_axis},
+        {"size_trials", o.grid.size_trials},
+        {"seed", o.grid.seed},
+        {"tiny_volume", o.grid.sample.tiny_volume},
+        {"internal_min_volume", o.classify.internal_min_volume},
+        {"tiny_contact", o.classify.tiny_contact},
+        {"deform", o.deform.enabled}}},
+      {"grid",
+       {{"origin_mm", {r.grid.origin.x, r.grid.origin.y, r.grid.origin.z}},
+        {"voxel_size_mm", r.grid.voxel_size},
+        {"dims", r.grid.dims},
+        {"subsamples", r.grid.subsamples_per_axis},
+        {"trials", r.grid_trials},
+        {"chosen_trial", r.chosen_trial}}},
+      {"voxels_before_deformation", counts(r.before_deformation, false)},
+      {"voxels", counts(r.after_deformation, true)},
+      {"shape_connections",
+       {{"none", r.shape_edges[0]}, {"weak", r.shape_edges[1]}, {"normal", r.shape_edges[2]}, {"strong", r.shape_edges[3]}}},
+      {"deformation",
+       {{"fragments_moved", d.fragments_moved},
+        {"iterations", d.iterations},
+        {"rounds", d.rounds},
+        {"faces_remeshed", d.faces_remeshed},
+        {"faces_after", d.faces_after},
+        {"max_displacement_mm", d.max_displacement_mm},
+        {"max_displacement_voxels", d.max_displacement_voxels}}},
+      {"timings_s", timings},
+      {"peak_rss_kib", r.peak_rss_kib},
+  };
+  return j.dump(2);
+}
+
+}  // namespace interlock

@@ -1,0 +1,21 @@
+// dump_voxels.h — files a person can open (MeshLab, Blender, a slicer) to see a stage.
+#pragma once
+
+#include <string>
+
+#include "interlock/classify_voxels.h"
+#include "interlock/grid.h"
+#include "interlock/mesh.h"
+#include "interlock/result.h"
+
+namespace interlock {
+
+/// One cube per non-empty voxel (shrunk to 90% so neighbours stay apart), coloured:
+/// full green, internal partial light green, boundary orange, tiny blue, disconnected red.
+/// Without `classes`, partial voxels are orange. ASCII PLY with vertex colours.
+Status dump_voxels(const std::string& path, const VoxelGrid& grid, const VoxelClasses* classes);
+
+/// The mesh as ASCII PLY.
+Status dump_mesh(const std::string& path, const TriMesh& mesh);
+
+}  // namespace interlock

@@ -1,0 +1,57 @@
+// The paper's Table 1 models at its grid resolutions: after deformation no tiny and no
+// disconnected voxel is left, the model moved little, and it is still a valid solid.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "cgal/surface_ops.h"
+#include "interlock/pipeline.h"
+#include "support/fixtures.h"
+
+namespace interlock {
+namespace {
+
+struct TableModel {
+  const char* file;
+  int resolution;  // voxels along the longest axis, as in the paper's Table 1
+};
+
+void PrintTo(const TableModel& m, std::ostream* os) { *os << m.file; }
+
+class TableModels : public ::testing::TestWithParam<TableModel> {};
+
+TEST_P(TableModels, DeformationLeavesNoTinyOrDisconnectedVoxel) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions o;
+  o.input = dir + "/models/" + GetParam().file;
+  o.grid.resolution = GetParam().resolution;
+  auto r = run_pipeline(o);
+  ASSERT_TRUE(r) << r.error().message;
+  const PipelineResult& p = r.value();
+  const auto& d = p.grid.dims;
+  EXPECT_EQ(*std::max_element(d.begin(), d.end()), GetParam().resolution);
+  EXPECT_GT(p.before_deformation.tiny + p.before_deformation.disconnected, 0) << "nothing was tested";
+  EXPECT_EQ(p.after_deformation.tiny, 0);
+  EXPECT_EQ(p.after_deformation.disconnected, 0);
+  EXPECT_LT(p.deformation.max_displacement_voxels, 0.5);
+  EXPECT_GT(p.after_deformation.full, 0);
+  EXPECT_GT(p.after_deformation.internal, p.after_deformation.full);
+  EXPECT_EQ(p.after_deformation.internal + p.after_deformation.boundary, p.after_deformation.total);
+  EXPECT_NEAR(signed_volume(p.model), p.input.volume_mm3, 0.02 * p.input.volume_mm3);
+  EXPECT_FALSE(cgal::does_self_intersect(p.model));
+  // The voxel fractions add up to the model's volume (sampling error only).
+  EXPECT_NEAR(p.voxels.volume_mm3(), signed_volume(p.model), 0.03 * p.input.volume_mm3);
+}
+
+const TableModel kTable[] = {{"duck.obj", 11},  {"bimba.obj", 11},  {"max_planck.obj", 11},
+                             {"bunny.obj", 12}, {"rabbit.off", 16}, {"buddha_head.obj", 16}};
+
+INSTANTIATE_TEST_SUITE_P(Table1, TableModels, ::testing::ValuesIn(kTable), [](const auto& param_info) {
+  std::string n = param_info.param.file;
+  std::replace(n.begin(), n.end(), '.', '_');
+  return n;
+});
+
+}  // namespace
+}  // namespace interlock

@@ -1,0 +1,98 @@
+// Eq. (1) removes tiny and disconnected fragments from constructed solids, and the result
+// is still a valid solid.
+#include <gtest/gtest.h>
+
+#include "cgal/surface_ops.h"
+#include "interlock/deform_fragments.h"
+#include "interlock/load_mesh.h"
+#include "interlock/sample_voxels.h"
+#include "support/fixtures.h"
+
+namespace interlock {
+namespace {
+
+TriMesh solid(RawMesh raw) {
+  MeshCheck c = check_mesh(std::move(raw), true, "fixture", {});
+  EXPECT_TRUE(c.mesh) << c.report.verdict;
+  return c.mesh ? *c.mesh : TriMesh{};
+}
+
+GridSpec unit_grid(int nx, int ny, int nz) {
+  GridSpec s;
+  s.origin = {0, 0, 0};
+  s.voxel_size = 1;
+  s.dims = {nx, ny, nz};
+  s.subsamples_per_axis = 8;
+  return s;
+}
+
+void expect_valid_solid(const TriMesh& m) {
+  RawMesh raw;
+  raw.vertices = m.vertices;
+  for (const auto& t : m.triangles) raw.triangles.push_back({t[0], t[1], t[2]});
+  MeshCheck c = check_mesh(raw, false, "deformed", {.repair = false});
+  EXPECT_TRUE(c.mesh) << c.report.verdict;
+}
+
+TEST(DeformFragments, PushesATinyCapOutOfItsVoxel) {
+  // A ball inside voxel (1,1,1) whose top pokes 0.015 into the voxel above: a tiny fragment.
+  const double r = 0.45;
+  TriMesh ball = solid(test::translated(test::make_sphere(r, 48, 24), {1.5, 1.5, 2.015 - r}));
+  const GridSpec spec = unit_grid(3, 3, 3);
+  VoxelGrid grid = sample_voxels(ball, spec, {});
+  ASSERT_EQ(grid.count_tiny(), 1);
+  EXPECT_TRUE(grid.cells[size_t(spec.cell_index(1, 1, 2))].tiny);
+  const double volume_before = signed_volume(ball);
+  auto out = deform_fragments(ball, grid, {}, {});
+  ASSERT_TRUE(out) << out.error().message;
+  const DeformedModel& d = out.value();
+  EXPECT_EQ(d.report.tiny_before, 1);
+  EXPECT_EQ(d.report.tiny_after, 0);
+  EXPECT_EQ(d.grid.count_tiny(), 0);
+  EXPECT_EQ(d.grid.cells[size_t(spec.cell_index(1, 1, 2))].type, VoxelType::Empty);
+  EXPECT_EQ(d.report.fragments_moved, 1);
+  EXPECT_GT(d.report.max_displacement_mm, 0.01);  // it had to move past the 0.015 cap
+  EXPECT_LT(d.report.max_displacement_voxels, 0.2);
+  EXPECT_NEAR(signed_volume(d.mesh), volume_before, 0.03 * volume_before);  // a ball 0.9 voxel wide
+  expect_valid_solid(d.mesh);
+  // The same again, deformation disabled: nothing changes.
+  auto off = deform_fragments(ball, grid, {.enabled = false}, {});
+  ASSERT_TRUE(off);
+  EXPECT_EQ(off.value().grid.count_tiny(), 1);
+  EXPECT_EQ(off.value().mesh.vertices.size(), ball.vertices.size());
+}
+
+TEST(DeformFragments, LeavesOnePieceInADisconnectedVoxel) {
+  // A U of 0.25 mm cells: a bar inside voxel row z = 0 with two prongs rising 0.22 into
+  // voxel (1,1,1), apart there and joined below: that voxel holds two pieces.
+  std::vector<std::array<int, 3>> cells;
+  for (int x = 4; x <= 6; ++x)
+    for (int z = 2; z <= 3; ++z) cells.push_back({x, 5, z});
+  cells.push_back({4, 5, 4});
+  cells.push_back({6, 5, 4});
+  TriMesh u = solid(test::make_voxel_solid(cells, 0.25, {0.03, 0.02, -0.03}));
+  const GridSpec spec = unit_grid(3, 3, 2);
+  VoxelGrid grid = sample_voxels(u, spec, {});
+  ASSERT_EQ(grid.cells[size_t(spec.cell_index(1, 1, 1))].components, 2);
+  ASSERT_EQ(grid.count_disconnected(), 1);
+  auto out = deform_fragments(u, grid, {}, {});
+  ASSERT_TRUE(out) << out.error().message;
+  EXPECT_EQ(out.value().grid.count_disconnected(), 0);
+  EXPECT_EQ(out.value().grid.count_tiny(), 0);
+  EXPECT_EQ(out.value().grid.cells[size_t(spec.cell_index(1, 1, 1))].components, 1) << "one prong stays";
+  EXPECT_FALSE(cgal::does_self_intersect(out.value().mesh));
+  expect_valid_solid(out.value().mesh);
+}
+
+TEST(DeformFragments, NothingToDoLeavesTheMeshAlone) {
+  TriMesh cube = solid(test::make_box({0.5, 0.5, 0.5}, {2.5, 2.5, 2.5}));
+  VoxelGrid grid = sample_voxels(cube, unit_grid(3, 3, 3), {});
+  ASSERT_EQ(grid.count_tiny() + grid.count_disconnected(), 0);
+  auto out = deform_fragments(cube, grid, {}, {});
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out.value().report.fragments_moved, 0);
+  EXPECT_EQ(out.value().mesh.vertices, cube.vertices);
+}
+
+}  // namespace
+}  // namespace interlock
