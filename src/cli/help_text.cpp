@@ -34,7 +34,8 @@ OPTIONS
         genus, volume in mm^3, bounding box in mm, verdict) and stop.
 
     --json
-        Print the report as one JSON object on stdout instead of text.
+        Print the report (the input report with --check, the run report otherwise) as one
+        JSON object on stdout instead of text.
 
     --unit UNIT
         Unit of the input coordinates: mm, cm, m or in. Default: mm. Everything after
@@ -46,6 +47,49 @@ OPTIONS
     --no-repair
         Treat self-intersections as errors instead of repairing small ones.
 
+  Voxelization (paper section 4)
+    --resolution N
+        Voxels along the longest side of the model. Default: 12, the middle of the
+        paper's range (7 to 16): a voxel is then about 8% of the model's length, enough for
+        parts of a few voxels to interlock, and the search stays fast. Larger values give
+        smaller parts and more cutting seams.
+
+    --voxel-size MM
+        Use this voxel edge length in mm instead of --resolution.
+
+    --subsamples K
+        Sample intervals along each voxel edge for the ray-parity voxelization ((K+1)^3
+        sample points per voxel). 1 to 16. Default: 8.
+
+    --size-trials N
+        Random voxel sizes (within 0.1 to 0.9 of a voxel of the exact resolution) and grid
+        placements tried; the one with the fewest tiny or disconnected partial voxels wins.
+        Default: 16.
+
+    --seed N
+        Seed of every random choice. Same input, options and seed give the same output.
+        Default: 1.
+
+    --tiny-volume F
+        A partial voxel whose local shape fills less than this fraction is "tiny".
+        Default: 0.01 (the paper's threshold).
+
+    --no-deform
+        Do not deform the model to remove tiny and disconnected fragments.
+
+    --internal-min-volume F
+        A partial voxel joins the internal volume only if it is at least this full (and has
+        no tiny contact face and a full neighbour). Default: 0.6.
+
+    --tiny-contact F
+        A voxel face whose contact area is in (0, F] is tiny: such a voxel is not internal.
+        Default: 0.05 (the paper's bound of a weak connection).
+
+    --dump-dir DIR
+        Write files a person can open: voxels_before.ply and voxels.ply (one coloured cube
+        per voxel: full green, internal light green, boundary orange, tiny blue,
+        disconnected red) and deformed_model.ply.
+
     -q, --quiet
         Print no warnings or progress on stderr (errors are still printed).
 
@@ -56,7 +100,8 @@ OPTIONS
         Print the version and exit.
 
 OUTPUT
-    Results go to stdout; diagnostics ("error: ...", "warning: ...") go to stderr.
+    Results go to stdout; diagnostics ("error: ...", "warning: ...") go to stderr, with a
+    progress line for every stage that takes more than a second.
 
 EXIT STATUS
     0   success
@@ -67,6 +112,7 @@ EXIT STATUS
     5   internal error (a bug; please report it)
 
 EXAMPLES
+    interlock model.stl --resolution 11 --dump-dir dump/
     interlock --check model.stl
     interlock --check --json --unit in part.obj
 )";

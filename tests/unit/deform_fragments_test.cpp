@@ -35,42 +35,47 @@ void expect_valid_solid(const TriMesh& m) {
 }
 
 TEST(DeformFragments, PushesATinyCapOutOfItsVoxel) {
-  // A ball inside voxel (1,1,1) whose top pokes 0.015 into the voxel above: a tiny fragment.
-  const double r = 0.45;
-  TriMesh ball = solid(test::translated(test::make_sphere(r, 48, 24), {1.5, 1.5, 2.015 - r}));
-  const GridSpec spec = unit_grid(3, 3, 3);
+  // A ball of radius 2 whose top pokes 0.015 into the voxel layer z in [3, 4]: the voxel
+  // above its pole holds a tiny cap.
+  const double r = 2;
+  TriMesh ball = solid(test::translated(test::make_sphere(r, 128, 64), {2.5, 2.5, 3.015 - r}));
+  const GridSpec spec = unit_grid(5, 5, 4);
   VoxelGrid grid = sample_voxels(ball, spec, {});
-  ASSERT_EQ(grid.count_tiny(), 1);
-  EXPECT_TRUE(grid.cells[size_t(spec.cell_index(1, 1, 2))].tiny);
+  const CellIndex cap = spec.cell_index(2, 2, 3);
+  ASSERT_TRUE(grid.cells[size_t(cap)].tiny);
   const double volume_before = signed_volume(ball);
   auto out = deform_fragments(ball, grid, {}, {});
   ASSERT_TRUE(out) << out.error().message;
   const DeformedModel& d = out.value();
-  EXPECT_EQ(d.report.tiny_before, 1);
+  EXPECT_EQ(d.report.tiny_before, grid.count_tiny());
   EXPECT_EQ(d.report.tiny_after, 0);
   EXPECT_EQ(d.grid.count_tiny(), 0);
-  EXPECT_EQ(d.grid.cells[size_t(spec.cell_index(1, 1, 2))].type, VoxelType::Empty);
-  EXPECT_EQ(d.report.fragments_moved, 1);
-  EXPECT_GT(d.report.max_displacement_mm, 0.01);  // it had to move past the 0.015 cap
+  EXPECT_EQ(d.grid.count_disconnected(), 0);
+  EXPECT_EQ(d.grid.cells[size_t(cap)].type, VoxelType::Empty);
+  EXPECT_GE(d.report.fragments_moved, 1);
+  EXPECT_GT(d.report.max_displacement_mm, 0.01);  // the pole had to sink past the 0.015 cap
   EXPECT_LT(d.report.max_displacement_voxels, 0.2);
-  EXPECT_NEAR(signed_volume(d.mesh), volume_before, 0.03 * volume_before);  // a ball 0.9 voxel wide
+  // Every tiny voxel around the ball costs a little volume (and remeshing to h/4 chords).
+  EXPECT_NEAR(signed_volume(d.mesh), volume_before, 0.03 * volume_before);
   expect_valid_solid(d.mesh);
-  // The same again, deformation disabled: nothing changes.
+  // Deformation disabled: nothing changes.
   auto off = deform_fragments(ball, grid, {.enabled = false}, {});
   ASSERT_TRUE(off);
-  EXPECT_EQ(off.value().grid.count_tiny(), 1);
-  EXPECT_EQ(off.value().mesh.vertices.size(), ball.vertices.size());
+  EXPECT_TRUE(off.value().grid.cells[size_t(cap)].tiny);
+  EXPECT_EQ(off.value().mesh.vertices, ball.vertices);
 }
 
 TEST(DeformFragments, LeavesOnePieceInADisconnectedVoxel) {
   // A U of 0.25 mm cells: a bar inside voxel row z = 0 with two prongs rising 0.22 into
   // voxel (1,1,1), apart there and joined below: that voxel holds two pieces.
   std::vector<std::array<int, 3>> cells;
-  for (int x = 4; x <= 6; ++x)
-    for (int z = 2; z <= 3; ++z) cells.push_back({x, 5, z});
-  cells.push_back({4, 5, 4});
-  cells.push_back({6, 5, 4});
-  TriMesh u = solid(test::make_voxel_solid(cells, 0.25, {0.03, 0.02, -0.03}));
+  for (int y = 5; y <= 6; ++y) {
+    for (int x = 4; x <= 6; ++x)
+      for (int z = 2; z <= 3; ++z) cells.push_back({x, y, z});
+    cells.push_back({4, y, 4});
+    cells.push_back({6, y, 4});
+  }
+  TriMesh u = solid(test::make_voxel_solid(cells, 0.25, {0.03, -0.1, -0.03}));
   const GridSpec spec = unit_grid(3, 3, 2);
   VoxelGrid grid = sample_voxels(u, spec, {});
   ASSERT_EQ(grid.cells[size_t(spec.cell_index(1, 1, 1))].components, 2);
