@@ -3,6 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
+
 #include "cli/parse_args.h"
 #include "support/fixtures.h"
 
@@ -68,6 +71,42 @@ TEST(Cli, CheckReportsABadFileOnStdoutAndTheErrorOnStderr) {
   EXPECT_EQ(j["valid"], false);
   EXPECT_EQ(j["defects"]["boundary_edges"], 3);
   EXPECT_EQ(r.err, "error: open.off: open boundary: 1 hole, 3 boundary edges\n");
+}
+
+TEST(Cli, RunReportsVoxelizationAsJsonAndDumpsFiles) {
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  const std::string dump = d.file("dump");
+  test::CommandResult r = run_interlock({d.file("t.stl"), "--resolution", "10", "--json", "--dump-dir", dump, "--seed", "3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format"], "interlock-report");
+  EXPECT_EQ(j["grid"]["dims"][0], 10);
+  EXPECT_EQ(j["grid"]["dims"][1], 10);
+  EXPECT_EQ(j["options"]["seed"], 3);
+  EXPECT_EQ(j["voxels"]["tiny"], 0);
+  EXPECT_EQ(j["voxels"]["disconnected"], 0);
+  const int64_t total = j["voxels"]["total"];
+  EXPECT_EQ(j["voxels"]["internal"].get<int64_t>() + j["voxels"]["boundary"].get<int64_t>(), total);
+  EXPECT_GT(j["timings_s"]["total"].get<double>(), 0);
+  // The dump holds one 8-vertex cube per non-empty voxel.
+  std::ifstream ply(dump + "/voxels.ply");
+  std::string line;
+  int64_t vertices = -1;
+  while (std::getline(ply, line) && line != "end_header")
+    if (line.rfind("element vertex ", 0) == 0) vertices = std::stoll(line.substr(15));
+  EXPECT_EQ(vertices, 8 * total);
+  EXPECT_TRUE(std::filesystem::exists(dump + "/voxels_before.ply"));
+  EXPECT_TRUE(std::filesystem::exists(dump + "/deformed_model.ply"));
+  // Same seed, same report (timings aside).
+  test::CommandResult again = run_interlock({d.file("t.stl"), "--resolution", "10", "--json", "--seed", "3"});
+  auto j2 = nlohmann::json::parse(again.out);
+  j2.erase("timings_s");
+  j2.erase("peak_rss_kib");
+  auto j1 = j;
+  j1.erase("timings_s");
+  j1.erase("peak_rss_kib");
+  EXPECT_EQ(j1.dump(), j2.dump());
 }
 
 TEST(Cli, VersionExitsWith0) {

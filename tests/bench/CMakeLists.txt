@@ -1,0 +1,12 @@
+# Benchmarks and measurement tools: never registered with ctest (scripts/bench runs them).
+find_package(benchmark REQUIRED)
+
+add_executable(interlock_table2 table2.cpp)
+target_link_libraries(interlock_table2 PRIVATE interlock_core)
+target_compile_definitions(interlock_table2 PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+interlock_target_flags(interlock_table2)
+
+add_executable(interlock_bench voxelize_bench.cpp)
+target_link_libraries(interlock_bench PRIVATE interlock_core benchmark::benchmark)
+target_compile_definitions(interlock_bench PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+interlock_target_flags(interlock_bench)
