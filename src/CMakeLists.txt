@@ -20,6 +20,9 @@ add_library(interlock_core STATIC
   detail/weld_vertices.cpp
   detail/ray_parity.cpp
   detail/voxel_components.cpp
+  detail/mean_curvature.cpp
+  stages/mesh_saliency.cpp
+  stages/saliency_graph.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp
   stages/choose_grid.cpp
@@ -31,7 +34,7 @@ add_library(interlock_core STATIC
   pipeline_report_json.cpp)
 target_include_directories(interlock_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_core PUBLIC Threads::Threads
-  PRIVATE interlock_io interlock_cgal nlohmann_json::nlohmann_json)
+  PRIVATE interlock_io interlock_cgal nlohmann_json::nlohmann_json nanoflann::nanoflann)
 interlock_target_flags(interlock_core)
 
 add_library(interlock_cli STATIC cli/parse_args.cpp cli/help_text.cpp cli/print_report.cpp)

@@ -60,6 +60,7 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   }
 
   // 4. Remesh and deform tiny and disconnected fragments out of their voxels (Eq. 1).
+  r.input_mesh = loaded.mesh;
   INTERLOCK_TRY(DeformedModel deformed,
                 deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample));
   r.deformation = deformed.report;
@@ -74,9 +75,17 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   r.model = std::move(deformed.mesh);
   r.voxels = std::move(deformed.grid);
   done("classify");
+
+  // 6. Mesh saliency (Lee et al. 2005) on the input, and the saliency connection graph.
+  r.saliency = compute_mesh_saliency(r.input_mesh, options.saliency);
+  r.saliency_graph = build_saliency_graph(r.grid, r.classes, r.input_mesh.vertices, r.saliency.per_vertex);
+  r.saliency_edges = int64_t(r.saliency_graph.edges.size());
+  for (const SaliencyEdge& e : r.saliency_graph.edges) r.strong_saliency_edges += e.strength > 0.25f;
+  done("saliency");
   if (!options.dump_dir.empty()) {
     Status st = dump_voxels(options.dump_dir + "/voxels.ply", r.voxels, &r.classes);
     if (st) st = dump_mesh(options.dump_dir + "/deformed_model.ply", r.model);
+    if (st) st = dump_saliency(options.dump_dir + "/saliency.ply", r.input_mesh, r.saliency.per_vertex);
     if (!st) return st.error();
   }
   r.peak_rss_kib = peak_rss_kib();

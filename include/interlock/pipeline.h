@@ -1,6 +1,7 @@
 // pipeline.h — the whole run, stage by stage, as the paper's Figure 2 lays it out.
 //
-//   load -> choose voxel size -> sample -> deform -> classify / graphs -> (extract -> attach
+//   load -> choose voxel size -> sample -> deform -> classify, shape graph -> saliency and
+//   saliency graph -> (extract -> attach
 //   -> seams -> clearance -> CSG -> write: later issues)
 //
 // Stages never print; the caller gets a StageEvent after each stage (for progress) and the
@@ -15,6 +16,8 @@
 #include "interlock/classify_voxels.h"
 #include "interlock/deform_fragments.h"
 #include "interlock/load_mesh.h"
+#include "interlock/mesh_saliency.h"
+#include "interlock/saliency_graph.h"
 #include "interlock/result.h"
 
 namespace interlock {
@@ -25,6 +28,7 @@ struct PipelineOptions {
   GridOptions grid;
   DeformOptions deform;
   ClassifyOptions classify;
+  SaliencyOptions saliency;
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
 };
 
@@ -46,12 +50,16 @@ struct PipelineResult {
   VoxelCounts before_deformation, after_deformation;
   DeformReport deformation;
   int64_t shape_edges[4] = {0, 0, 0, 0};  ///< none, weak, normal, strong
+  MeshSaliency saliency;                   ///< per input vertex
+  int64_t saliency_edges = 0, strong_saliency_edges = 0;  ///< strong: product > 0.25
   std::vector<StageTime> timings;
   int64_t peak_rss_kib = 0;
   // The data the next stages consume.
   TriMesh model;  ///< the deformed model, in mm
   VoxelGrid voxels;
   VoxelClasses classes;
+  SaliencyGraph saliency_graph;
+  TriMesh input_mesh;  ///< the checked input, in mm (what saliency was computed on)
 };
 
 using StageCallback = std::function<void(const StageTime&)>;

@@ -57,6 +57,8 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
       << " boundary; " << a.tiny << " tiny, " << a.disconnected << " disconnected\n";
   out << "shape graph  " << r.shape_edges[3] << " strong, " << r.shape_edges[2] << " normal, " << r.shape_edges[1]
       << " weak, " << r.shape_edges[0] << " none\n";
+  out << "saliency     eps " << fixed(r.saliency.epsilon_mm, 4) << " mm on " << r.saliency.evaluated_vertices
+      << " vertices; " << r.saliency_edges << " boundary voxel pairs, " << r.strong_saliency_edges << " strongly salient\n";
   out << "time        ";
   double total = 0;
   for (const StageTime& t : r.timings) {

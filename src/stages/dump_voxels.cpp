@@ -1,6 +1,8 @@
 #include "stages/dump_voxels.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -60,6 +62,31 @@ Status dump_voxels(const std::string& path, const VoxelGrid& grid, const VoxelCl
       std::fprintf(f.get(), "3 %zu %zu %zu\n3 %zu %zu %zu\n", b + size_t(q[0]), b + size_t(q[1]), b + size_t(q[2]),
                    b + size_t(q[0]), b + size_t(q[2]), b + size_t(q[3]));
     }
+  if (std::ferror(f.get())) return cannot_write(path);
+  return Ok{};
+}
+
+Status dump_saliency(const std::string& path, const TriMesh& mesh, const std::vector<float>& saliency) {
+  File f(std::fopen(path.c_str(), "w"));
+  if (!f) return cannot_write(path);
+  float peak = 0;
+  for (float s : saliency) peak = std::max(peak, s);
+  std::fprintf(f.get(),
+               "ply\nformat ascii 1.0\ncomment interlock mesh saliency (Lee et al. 2005): blue low, red high\n"
+               "element vertex %zu\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\n"
+               "property uchar green\nproperty uchar blue\nproperty float saliency\nelement face %zu\n"
+               "property list uchar int vertex_indices\nend_header\n",
+               mesh.vertices.size(), mesh.triangles.size());
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const double t = peak > 0 ? std::clamp(double(saliency[v]) / peak, 0.0, 1.0) : 0.0;
+    // A blue-cyan-green-yellow-red ramp.
+    const double r = std::clamp(1.5 - std::abs(4 * t - 3), 0.0, 1.0), g = std::clamp(1.5 - std::abs(4 * t - 2), 0.0, 1.0),
+                 b = std::clamp(1.5 - std::abs(4 * t - 1), 0.0, 1.0);
+    const Vec3 p = mesh.vertices[v];
+    std::fprintf(f.get(), "%.9g %.9g %.9g %d %d %d %.6g\n", p.x, p.y, p.z, int(255 * r), int(255 * g), int(255 * b),
+                 double(saliency[v]));
+  }
+  for (const auto& t : mesh.triangles) std::fprintf(f.get(), "3 %d %d %d\n", t[0], t[1], t[2]);
   if (std::ferror(f.get())) return cannot_write(path);
   return Ok{};
 }

@@ -15,6 +15,10 @@ namespace interlock {
 /// Without `classes`, partial voxels are orange. ASCII PLY with vertex colours.
 Status dump_voxels(const std::string& path, const VoxelGrid& grid, const VoxelClasses* classes);
 
+/// The mesh with per-vertex saliency as colour (blue low, through green and yellow, to red
+/// high, scaled to the largest value) and as a float property "saliency".
+Status dump_saliency(const std::string& path, const TriMesh& mesh, const std::vector<float>& saliency);
+
 /// The mesh as ASCII PLY.
 Status dump_mesh(const std::string& path, const TriMesh& mesh);
 

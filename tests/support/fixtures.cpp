@@ -3,11 +3,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -65,6 +67,37 @@ RawMesh make_sphere(double radius, int nu, int nv) {
       m.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j + 1, i)});
     }
   for (int i = 0; i < nu; ++i) m.triangles.push_back({top, ring(nv - 1, i), ring(nv - 1, i + 1)});
+  return m;
+}
+
+RawMesh make_icosphere(double radius, int levels) {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  RawMesh m;
+  m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.triangles = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+                 {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int64_t, int64_t>, int64_t> mid;
+    auto middle = [&](int64_t a, int64_t b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      m.vertices.push_back((m.vertices[size_t(a)] + m.vertices[size_t(b)]) * 0.5);
+      return mid[key] = int64_t(m.vertices.size()) - 1;
+    };
+    std::vector<std::array<int64_t, 3>> next;
+    for (const auto& f : m.triangles) {
+      const int64_t ab = middle(f[0], f[1]), bc = middle(f[1], f[2]), ca = middle(f[2], f[0]);
+      next.push_back({f[0], ab, ca});
+      next.push_back({f[1], bc, ab});
+      next.push_back({f[2], ca, bc});
+      next.push_back({ab, bc, ca});
+    }
+    m.triangles = std::move(next);
+  }
+  for (Vec3& p : m.vertices) p = p * (radius / norm(p));
   return m;
 }
 

@@ -12,6 +12,9 @@ namespace interlock::test {
 RawMesh make_box(Vec3 min, Vec3 max);
 /// Torus around z: major radius R, minor r, nu x nv quads split into triangles. Genus 1.
 RawMesh make_torus(double major_radius, double minor_radius, int nu, int nv);
+/// Icosphere of radius r: an icosahedron subdivided `levels` times, vertices on the sphere
+/// (uniform triangles, no poles).
+RawMesh make_icosphere(double radius, int levels);
 /// UV sphere of radius r at the origin: nu segments around z, nv from pole to pole.
 RawMesh make_sphere(double radius, int nu, int nv);
 /// The boundary of a set of unit cubes (cells (x,y,z) of size `cell` at `origin`), as

@@ -1,0 +1,173 @@
+#include "interlock/mesh_saliency.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "detail/mean_curvature.h"
+#include "interlock/parallel.h"
+
+namespace interlock {
+namespace {
+
+struct Cloud {
+  const std::vector<Vec3>* points;
+  size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][int(dim)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, uint32_t>;
+
+constexpr std::array<double, 5> kScales = {2, 3, 4, 5, 6};  // in eps
+// The eight distinct Gaussians: s and 2s for each scale.
+constexpr std::array<double, 8> kSigmas = {2, 3, 4, 5, 6, 8, 10, 12};
+constexpr int sigma_index(double s) {
+  for (int i = 0; i < 8; ++i)
+    if (kSigmas[size_t(i)] == s) return i;
+  return -1;
+}
+
+/// Normalise to [0, 1] and apply (1 - mean of the other local maxima)^2. A map whose whole
+/// range is below `flat` (1% of the typical curvature) holds nothing but tessellation noise:
+/// normalising it would blow the noise up to full scale, so it contributes zero.
+void suppress(std::vector<double>& s, const TriMesh& mesh, double flat) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double v : s) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(hi - lo > flat)) {
+    std::fill(s.begin(), s.end(), 0.0);
+    return;
+  }
+  for (double& v : s) v = (v - lo) / (hi - lo);
+  // A vertex is a local maximum when no 1-ring neighbour is larger.
+  std::vector<uint8_t> is_max(s.size(), 1);
+  for (const auto& t : mesh.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const size_t a = size_t(t[size_t(c)]), b = size_t(t[size_t((c + 1) % 3)]);
+      if (s[a] < s[b]) is_max[a] = 0;
+      if (s[b] < s[a]) is_max[b] = 0;
+    }
+  size_t global = size_t(std::max_element(s.begin(), s.end()) - s.begin());
+  double sum = 0;
+  size_t count = 0;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (is_max[i] && i != global) {
+      sum += s[i];
+      ++count;
+    }
+  const double mean = count ? sum / double(count) : 0.0;
+  const double factor = (1.0 - mean) * (1.0 - mean);
+  for (double& v : s) v *= factor;
+}
+
+}  // namespace
+
+MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& options) {
+  MeshSaliency out;
+  const size_t nv = mesh.vertices.size();
+  out.per_vertex.assign(nv, 0.0f);
+  if (nv == 0) return out;
+  const Box3 box = bounding_box(mesh.vertices);
+  const double eps = options.epsilon_fraction * norm(box.size());
+  out.epsilon_mm = eps;
+  std::vector<double> curvature = detail::mean_curvature(mesh);
+  // Robustness: a sliver or a needle vertex of a decimated mesh has a curvature orders of
+  // magnitude beyond the rest, which would become the one peak that every normalised map
+  // is scaled to. Clamp to the 0.5%..99.5% quantiles first.
+  {
+    std::vector<double> sorted = curvature;
+    const size_t lo = sorted.size() / 200, hi = sorted.size() - 1 - sorted.size() / 200;
+    std::nth_element(sorted.begin(), sorted.begin() + long(lo), sorted.end());
+    const double q_lo = sorted[lo];
+    std::nth_element(sorted.begin(), sorted.begin() + long(hi), sorted.end());
+    const double q_hi = sorted[hi];
+    for (double& c : curvature) c = std::clamp(c, q_lo, q_hi);
+  }
+
+  // The vertices the sums run over (all, or every k-th above max_vertices).
+  const size_t stride = std::max<size_t>(1, (nv + options.max_vertices - 1) / std::max<size_t>(1, options.max_vertices));
+  std::vector<Vec3> points;
+  std::vector<double> point_curvature;
+  for (size_t i = 0; i < nv; i += stride) {
+    points.push_back(mesh.vertices[i]);
+    point_curvature.push_back(curvature[i]);
+  }
+  out.evaluated_vertices = points.size();
+  Cloud cloud{&points};
+  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+
+  // G(C, sigma) for the eight sigmas at every evaluated point.
+  const double radius = 2 * kSigmas.back() * eps;
+  const double inv_two_eps2 = 1.0 / (2 * eps * eps);
+  std::array<double, 8> kSigma2{}, kInvSigma2{};
+  for (size_t k = 0; k < 8; ++k) {
+    kSigma2[k] = kSigmas[k] * kSigmas[k];
+    kInvSigma2[k] = 1.0 / kSigma2[k];
+  }
+  std::vector<std::array<double, 8>> g(points.size());
+  std::vector<size_t> neighbours(points.size(), 0);
+  parallel_for((points.size() + 255) / 256, [&](size_t block) {
+    thread_local std::vector<std::pair<uint32_t, double>> found;
+    const size_t end = std::min(points.size(), (block + 1) * 256);
+    for (size_t i = block * 256; i < end; ++i) {
+      found.clear();
+      const double q[3] = {points[i].x, points[i].y, points[i].z};
+      tree.radiusSearch(q, radius * radius, found, nanoflann::SearchParams(32, 0, false));
+      neighbours[i] = found.size();
+      std::array<double, 8> num{}, den{};
+      for (const auto& [j, d2] : found) {
+        const double t = d2 * inv_two_eps2;  // |x - v|^2 / (2 eps^2)
+        const double c = point_curvature[j];
+        // Gaussians whose 2-sigma ball holds the point: sigma^2 > t / 2 (in eps units).
+        for (size_t k = 8; k-- > 0;) {
+          if (t >= 2.0 * kSigma2[k]) break;  // sigmas are ascending: smaller ones are out too
+          const double w = std::exp(-t * kInvSigma2[k]);
+          num[k] += w * c;
+          den[k] += w;
+        }
+      }
+      for (size_t k = 0; k < 8; ++k) g[i][k] = den[k] > 0 ? num[k] / den[k] : 0.0;
+    }
+  });
+  double total_neighbours = 0;
+  for (size_t n : neighbours) total_neighbours += double(n);
+  out.mean_neighbours = total_neighbours / double(points.size());
+
+  // Each scale's map on the full vertex set (a vertex takes its nearest evaluated point).
+  std::vector<uint32_t> nearest(nv);
+  if (stride == 1) {
+    for (size_t i = 0; i < nv; ++i) nearest[i] = uint32_t(i);
+  } else {
+    parallel_for(nv, [&](size_t i) {
+      uint32_t idx = 0;
+      double d2 = 0;
+      const double q[3] = {mesh.vertices[i].x, mesh.vertices[i].y, mesh.vertices[i].z};
+      tree.knnSearch(q, 1, &idx, &d2);
+      nearest[i] = idx;
+    });
+  }
+  std::vector<double> magnitudes(curvature.size());
+  for (size_t i = 0; i < curvature.size(); ++i) magnitudes[i] = std::abs(curvature[i]);
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + long(magnitudes.size() / 2), magnitudes.end());
+  const double flat = 0.01 * magnitudes[magnitudes.size() / 2];
+  std::vector<double> total(nv, 0.0), scale_map(nv);
+  for (double s : kScales) {
+    const size_t a = size_t(sigma_index(s)), b = size_t(sigma_index(2 * s));
+    for (size_t i = 0; i < nv; ++i) scale_map[i] = std::abs(g[nearest[i]][a] - g[nearest[i]][b]);
+    suppress(scale_map, mesh, flat);
+    for (size_t i = 0; i < nv; ++i) total[i] += scale_map[i];
+  }
+  for (size_t i = 0; i < nv; ++i) out.per_vertex[i] = float(total[i]);
+  return out;
+}
+
+}  // namespace interlock

@@ -1,0 +1,122 @@
+// Mesh saliency (Lee et al. 2005): uniform on a sphere, peaked on a bump, invariant to scale
+// and rigid motion; the voxel saliency graph on a constructed grid.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "detail/mean_curvature.h"
+#include "interlock/load_mesh.h"
+#include "interlock/mesh_saliency.h"
+#include "interlock/saliency_graph.h"
+#include "support/fixtures.h"
+
+namespace interlock {
+namespace {
+
+TriMesh solid(RawMesh raw) {
+  MeshCheck c = check_mesh(std::move(raw), true, "fixture", {});
+  EXPECT_TRUE(c.mesh) << c.report.verdict;
+  return c.mesh ? *c.mesh : TriMesh{};
+}
+
+/// A sphere with every vertex pushed out by a Gaussian bump of height `height` around +x.
+TriMesh bumpy_sphere(double height) {
+  RawMesh m = test::make_icosphere(10, 5);
+  for (Vec3& p : m.vertices) {
+    const Vec3 dir = p * (1.0 / norm(p));
+    const double angle = std::acos(std::clamp(dir.x, -1.0, 1.0));
+    p = dir * (10 + height * std::exp(-angle * angle / (2 * 0.12 * 0.12)));
+  }
+  return solid(m);
+}
+
+TEST(MeanCurvature, SphereIsOneOverRadius) {
+  const TriMesh s = solid(test::make_sphere(5, 128, 64));
+  const std::vector<double> h = detail::mean_curvature(s);
+  std::vector<double> sorted = h;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_NEAR(sorted[sorted.size() / 2], 0.2, 0.002);  // median: 1/R
+  EXPECT_GT(sorted[sorted.size() / 20], 0.18);         // positive (convex) nearly everywhere
+}
+
+TEST(MeshSaliency, SphereIsNearlyUniform) {
+  const MeshSaliency s = compute_mesh_saliency(solid(test::make_icosphere(10, 5)), {});
+  const auto [lo, hi] = std::minmax_element(s.per_vertex.begin(), s.per_vertex.end());
+  // With nothing to stand out, Itti's suppression damps every map: the saliency stays far
+  // below a real feature's (compare the bump test, where the bump reaches about 1 or more).
+  EXPECT_LT(*hi - *lo, 0.35f);
+}
+
+TEST(MeshSaliency, BumpIsTheMostSalient) {
+  const TriMesh m = bumpy_sphere(0.8);
+  const MeshSaliency s = compute_mesh_saliency(m, {});
+  const size_t top = size_t(std::max_element(s.per_vertex.begin(), s.per_vertex.end()) - s.per_vertex.begin());
+  const Vec3 p = m.vertices[top];
+  const double angle = std::acos(std::clamp(p.x / norm(p), -1.0, 1.0));
+  EXPECT_LT(angle, 0.4) << "max saliency at angle " << angle << " from the bump";
+  EXPECT_GT(s.per_vertex[top], 0.9f);
+  // The far side of the sphere is quiet.
+  double far = 0;
+  for (size_t v = 0; v < m.vertices.size(); ++v)
+    if (m.vertices[v].x < -5) far = std::max(far, double(s.per_vertex[v]));
+  EXPECT_LT(far, 0.5 * s.per_vertex[top]);
+}
+
+TEST(MeshSaliency, InvariantToUniformScaleAndRigidMotion) {
+  const TriMesh m = bumpy_sphere(0.8);
+  const MeshSaliency a = compute_mesh_saliency(m, {});
+  // Scale by 7.5, turn 90 degrees about z (x -> y, y -> -x) and translate: the bounding
+  // box's diagonal scales exactly, so eps does too.
+  TriMesh moved = m;
+  for (Vec3& p : moved.vertices) p = Vec3{-p.y, p.x, p.z} * 7.5 + Vec3{100, -40, 3};
+  const MeshSaliency b = compute_mesh_saliency(moved, {});
+  ASSERT_EQ(a.per_vertex.size(), b.per_vertex.size());
+  float worst = 0;
+  for (size_t v = 0; v < a.per_vertex.size(); ++v) worst = std::max(worst, std::abs(a.per_vertex[v] - b.per_vertex[v]));
+  // Rounding of the moved coordinates flips a few points at a 2-sigma cut-off and a few
+  // ties between neighbouring local maxima; the values agree to about 1% of their range.
+  EXPECT_LT(worst, 0.02f);
+  // A general rotation changes the axis-aligned box a little (eps is 0.3% of its diagonal),
+  // so the values move slightly but the salient region stays.
+  TriMesh turned = m;
+  const double c = std::cos(0.7), sn = std::sin(0.7);
+  for (Vec3& p : turned.vertices) p = Vec3{c * p.x - sn * p.z, p.y, sn * p.x + c * p.z};
+  const MeshSaliency t = compute_mesh_saliency(turned, {});
+  const size_t top_a = size_t(std::max_element(a.per_vertex.begin(), a.per_vertex.end()) - a.per_vertex.begin());
+  EXPECT_GT(t.per_vertex[top_a], 0.7f * a.per_vertex[top_a]);
+}
+
+TEST(MeshSaliency, SubsetEvaluationAboveTheVertexBudget) {
+  const TriMesh m = bumpy_sphere(0.8);
+  SaliencyOptions o;
+  o.max_vertices = m.vertices.size() / 4;
+  const MeshSaliency s = compute_mesh_saliency(m, o);
+  EXPECT_LE(s.evaluated_vertices, o.max_vertices + 1);
+  const size_t top = size_t(std::max_element(s.per_vertex.begin(), s.per_vertex.end()) - s.per_vertex.begin());
+  const Vec3 p = m.vertices[top];
+  EXPECT_LT(std::acos(std::clamp(p.x / norm(p), -1.0, 1.0)), 0.4);
+}
+
+TEST(SaliencyGraph, VoxelMeansAndProducts) {
+  GridSpec spec;
+  spec.origin = {0, 0, 0};
+  spec.voxel_size = 1;
+  spec.dims = {3, 1, 1};
+  VoxelClasses classes;
+  classes.roles = {CellRole::Boundary, CellRole::Boundary, CellRole::Internal};
+  const std::vector<Vec3> vertices = {{0.5, 0.5, 0.5}, {0.2, 0.1, 0.9}, {1.5, 0.5, 0.5}, {2.5, 0.5, 0.5}};
+  const std::vector<float> saliency = {1.0f, 3.0f, 1.0f, 9.0f};
+  const SaliencyGraph g = build_saliency_graph(spec, classes, vertices, saliency);
+  EXPECT_FLOAT_EQ(g.voxel_saliency[0], 1.0f);   // mean 2, the largest boundary voxel
+  EXPECT_FLOAT_EQ(g.voxel_saliency[1], 0.5f);   // mean 1
+  EXPECT_FLOAT_EQ(g.voxel_saliency[2], 0.0f);   // internal: not in the graph
+  ASSERT_EQ(g.edges.size(), 1u);
+  EXPECT_EQ(g.edges[0].a, 0);
+  EXPECT_EQ(g.edges[0].b, 1);
+  EXPECT_FLOAT_EQ(g.edges[0].strength, 0.5f);
+}
+
+}  // namespace
+}  // namespace interlock
