@@ -88,7 +88,8 @@ OPTIONS
     --dump-dir DIR
         Write files a person can open: voxels_before.ply and voxels.ply (one coloured cube
         per voxel: full green, internal light green, boundary orange, tiny blue,
-        disconnected red) and deformed_model.ply.
+        disconnected red), deformed_model.ply, and saliency.ply (the input coloured by mesh
+        saliency, blue low to red high).
 
     -q, --quiet
         Print no warnings or progress on stderr (errors are still printed).
