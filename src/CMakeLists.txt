@@ -23,6 +23,7 @@ add_library(interlock_core STATIC
   detail/mean_curvature.cpp
   stages/mesh_saliency.cpp
   stages/saliency_graph.cpp
+  verify/verify_interlocking.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp
   stages/choose_grid.cpp
