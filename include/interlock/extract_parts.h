@@ -1,0 +1,50 @@
+// extract_parts.h — stage 6: recursive interlocking extraction on the internal voxels
+// (paper §5 step 1, after Song, Fu, Cohen-Or 2012; ALGORITHM.md §2).
+//
+// In:  the grid dims and the internal cells. The pieces are made in the largest
+//      face-connected component; other internal cells stay unassigned (attached later).
+// Out: a PartLayout over the same grid: parts 1..n in disassembly order (1 = the key) with
+//      their removal directions; cells outside the domain stay 0. Every result has passed
+//      verify_interlocking (group size as asked, build volume as asked) before it is
+//      returned.
+// Method per piece: a seed where the piece can leave along its direction, blocked by its
+// predecessor; blocker/blockee pairs and shortest paths make it blocked in the other
+// directions, anchors keep it blocked while it grows towards its target size by
+// accessibility-weighted random growth; it is accepted by the exact local test C_j^K (the
+// group's blocking graph: the remainder reachable from the new piece in all six
+// directions), removability along its direction and a connected remainder. Failures retry
+// other seeds, then restart with a new random stream, within the budget.
+// Fails: ErrorCode::NoSolution with a hint.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "interlock/parts.h"
+#include "interlock/result.h"
+
+namespace interlock {
+
+struct ExtractOptions {
+  int parts = 6;                              ///< n
+  int group_size = 3;                         ///< K of the local test (3 = recursive)
+  std::array<int, 3> build_volume{0, 0, 0};   ///< per part, in voxels, any axis order; 0 = none
+  uint64_t seed = 1;
+  int max_restarts = 200;                     ///< whole restarts before giving up
+  double time_limit_s = 20;                   ///< wall-clock budget
+  double beta = 3;                            ///< growth sharpness (P12: 1..6)
+  double size_tolerance = 0.15;               ///< a piece may exceed its target by this fraction
+};
+
+struct ExtractResult {
+  PartLayout layout;
+  int restarts = 0;
+  int64_t excluded_cells = 0;  ///< internal cells outside the largest connected component (left unassigned)
+  double seconds = 0;
+};
+
+Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal,
+                                    const ExtractOptions& options);
+
+}  // namespace interlock
