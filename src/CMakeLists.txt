@@ -16,6 +16,7 @@ interlock_target_flags(interlock_io)
 
 add_library(interlock_core STATIC
   mesh.cpp
+  assert_fail.cpp
   detail/mesh_topology.cpp
   detail/weld_vertices.cpp
   detail/ray_parity.cpp

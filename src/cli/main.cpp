@@ -8,13 +8,6 @@
 #include "interlock/mesh_report_json.h"
 #include "interlock/pipeline.h"
 
-namespace interlock {
-void detail_assert_fail(const char* file, int line, const char* cond, const char* msg) {
-  std::fprintf(stderr, "internal error: %s:%d: assertion '%s' failed: %s\n", file, line, cond, msg);
-  std::abort();
-}
-}  // namespace interlock
-
 namespace {
 
 int run(int argc, char** argv) {

@@ -13,13 +13,6 @@
 #include "interlock/pipeline.h"
 #include "paper_models.h"
 
-namespace interlock {
-void detail_assert_fail(const char* file, int line, const char* cond, const char* msg) {
-  std::fprintf(stderr, "internal error: %s:%d: %s: %s\n", file, line, cond, msg);
-  std::abort();
-}
-}  // namespace interlock
-
 namespace {
 
 using namespace interlock;

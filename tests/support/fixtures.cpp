@@ -1,5 +1,9 @@
 #include "support/fixtures.h"
 
+#include <gtest/gtest.h>
+
+#include "interlock/load_mesh.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -136,6 +140,15 @@ RawMesh make_voxel_solid(const std::vector<std::array<int, 3>>& cells, double ce
 RawMesh translated(RawMesh m, Vec3 offset) {
   for (Vec3& p : m.vertices) p = p + offset;
   return m;
+}
+
+TriMesh checked_solid(RawMesh raw) {
+  MeshCheck c = check_mesh(std::move(raw), /*weld=*/true, "fixture", {});
+  if (!c.mesh) {
+    ADD_FAILURE() << "fixture is not a valid solid: " << c.report.verdict;
+    return TriMesh{};
+  }
+  return *c.mesh;
 }
 
 RawMesh append(RawMesh a, const RawMesh& b) {

@@ -28,6 +28,9 @@ RawMesh append(RawMesh a, const RawMesh& b);
 /// Reverses every face.
 RawMesh flipped(RawMesh m);
 
+/// The soup welded and checked as load_mesh would (ADD_FAILURE if it is not a valid solid).
+TriMesh checked_solid(RawMesh raw);
+
 /// Writers used to test the readers (formats the project never writes itself).
 void write_ascii_stl(const std::string& path, const RawMesh& m);
 void write_binary_stl(const std::string& path, const RawMesh& m);

@@ -11,11 +11,7 @@
 namespace interlock {
 namespace {
 
-TriMesh solid(RawMesh raw) {
-  MeshCheck c = check_mesh(std::move(raw), true, "fixture", {});
-  EXPECT_TRUE(c.mesh) << c.report.verdict;
-  return c.mesh ? *c.mesh : TriMesh{};
-}
+TriMesh solid(RawMesh raw) { return test::checked_solid(std::move(raw)); }
 
 GridSpec unit_grid(int nx, int ny, int nz) {
   GridSpec s;

@@ -15,11 +15,7 @@
 namespace interlock {
 namespace {
 
-TriMesh solid(RawMesh raw) {
-  MeshCheck c = check_mesh(std::move(raw), true, "fixture", {});
-  EXPECT_TRUE(c.mesh) << c.report.verdict;
-  return c.mesh ? *c.mesh : TriMesh{};
-}
+TriMesh solid(RawMesh raw) { return test::checked_solid(std::move(raw)); }
 
 /// A sphere with every vertex pushed out by a Gaussian bump of height `height` around +x.
 TriMesh bumpy_sphere(double height) {

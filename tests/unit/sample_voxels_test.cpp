@@ -13,11 +13,7 @@
 namespace interlock {
 namespace {
 
-TriMesh solid(RawMesh raw) {
-  MeshCheck c = check_mesh(std::move(raw), /*weld=*/true, "fixture", {});
-  EXPECT_TRUE(c.mesh) << c.report.verdict;
-  return c.mesh ? *c.mesh : TriMesh{};
-}
+TriMesh solid(RawMesh raw) { return test::checked_solid(std::move(raw)); }
 
 GridSpec spec_at(Vec3 origin, double h, int nx, int ny, int nz, int k = 8) {
   GridSpec s;
