@@ -11,9 +11,9 @@
 //   with many similar peaks is damped); saliency = the sum over the five scales.
 // Which mesh: the input (after the load check), not the fine remesh made for deformation:
 //   saliency describes the model as given, and the cost grows with vertices x neighbours.
-//   Above `max_vertices` the sums run over an evenly spread subset of that many vertices
-//   (every k-th vertex) and the other vertices take the value of their nearest subset
-//   vertex, which keeps the cost bounded on meshes of a million faces.
+//   Above `max_vertices` the sums run over that many vertices evenly spread over the vertex
+//   order, and the other vertices take the value of their nearest evaluated vertex, which
+//   keeps the cost bounded on meshes of a million faces.
 // Cost: one kd-tree (nanoflann) radius search at 24 eps per evaluated vertex; all eight
 //   Gaussians are accumulated from that one neighbour list; parallel over vertices.
 #pragma once

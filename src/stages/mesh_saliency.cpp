@@ -92,11 +92,14 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
     for (double& c : curvature) c = std::clamp(c, q_lo, q_hi);
   }
 
-  // The vertices the sums run over (all, or every k-th above max_vertices).
-  const size_t stride = std::max<size_t>(1, (nv + options.max_vertices - 1) / std::max<size_t>(1, options.max_vertices));
+  // The vertices the sums run over: all, or max_vertices of them evenly spread over the
+  // vertex order (index floor(t * nv / max_vertices)).
+  const size_t budget = std::max<size_t>(1, options.max_vertices);
+  const bool subset = nv > budget;
   std::vector<Vec3> points;
   std::vector<double> point_curvature;
-  for (size_t i = 0; i < nv; i += stride) {
+  for (size_t t = 0, count = subset ? budget : nv; t < count; ++t) {
+    const size_t i = subset ? size_t(double(t) * double(nv) / double(budget)) : t;
     points.push_back(mesh.vertices[i]);
     point_curvature.push_back(curvature[i]);
   }
@@ -144,7 +147,7 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
 
   // Each scale's map on the full vertex set (a vertex takes its nearest evaluated point).
   std::vector<uint32_t> nearest(nv);
-  if (stride == 1) {
+  if (!subset) {
     for (size_t i = 0; i < nv; ++i) nearest[i] = uint32_t(i);
   } else {
     parallel_for(nv, [&](size_t i) {

@@ -89,7 +89,7 @@ TEST(MeshSaliency, SubsetEvaluationAboveTheVertexBudget) {
   SaliencyOptions o;
   o.max_vertices = m.vertices.size() / 4;
   const MeshSaliency s = compute_mesh_saliency(m, o);
-  EXPECT_LE(s.evaluated_vertices, o.max_vertices + 1);
+  EXPECT_EQ(s.evaluated_vertices, o.max_vertices);
   const size_t top = size_t(std::max_element(s.per_vertex.begin(), s.per_vertex.end()) - s.per_vertex.begin());
   const Vec3 p = m.vertices[top];
   EXPECT_LT(std::acos(std::clamp(p.x / norm(p), -1.0, 1.0)), 0.4);
