@@ -1,5 +1,7 @@
 #include "detail/voxel_components.h"
 
+#include <algorithm>
+
 namespace interlock::detail {
 
 int label_components(const std::vector<uint8_t>& solid, int n, std::vector<int32_t>& label) {
@@ -27,6 +29,75 @@ int label_components(const std::vector<uint8_t>& solid, int n, std::vector<int32
     ++count;
   }
   return count;
+}
+
+/// The largest face-connected component of `mask` (ties: the first found).
+std::vector<uint8_t> largest_component(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask) {
+  const int64_t cells = int64_t(dims[0]) * dims[1] * dims[2];
+  std::vector<int32_t> comp(size_t(cells), -1);
+  std::vector<int64_t> sizes;
+  std::vector<CellIndex> queue;
+  for (int64_t c0 = 0; c0 < cells; ++c0) {
+    if (!mask[size_t(c0)] || comp[size_t(c0)] >= 0) continue;
+    const int32_t id = int32_t(sizes.size());
+    queue.assign(1, CellIndex(c0));
+    comp[size_t(c0)] = id;
+    for (size_t h = 0; h < queue.size(); ++h) {
+      const CellIndex c = queue[h];
+      const int q[3] = {c % dims[0], (c / dims[0]) % dims[1], c / (dims[0] * dims[1])};
+      for (int d = 0; d < 6; ++d) {
+        int r[3] = {q[0], q[1], q[2]};
+        r[d >> 1] += (d & 1) ? -1 : 1;
+        if (r[d >> 1] < 0 || r[d >> 1] >= dims[size_t(d >> 1)]) continue;
+        const CellIndex n = (r[2] * dims[1] + r[1]) * dims[0] + r[0];
+        if (mask[size_t(n)] && comp[size_t(n)] < 0) {
+          comp[size_t(n)] = id;
+          queue.push_back(n);
+        }
+      }
+    }
+    sizes.push_back(int64_t(queue.size()));
+  }
+  std::vector<uint8_t> out(size_t(cells), 0);
+  if (sizes.empty()) return out;
+  const int32_t best = int32_t(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (int64_t c = 0; c < cells; ++c) out[size_t(c)] = comp[size_t(c)] == best;
+  return out;
+}
+
+
+std::vector<float> accessibility(const std::array<int, 3>& dims, const std::vector<uint8_t>& cells) {
+  const int64_t n = int64_t(dims[0]) * dims[1] * dims[2];
+  auto neighbour = [&](int64_t c, int d) -> int64_t {
+    int q[3] = {int(c % dims[0]), int((c / dims[0]) % dims[1]), int(c / (int64_t(dims[0]) * dims[1]))};
+    q[d >> 1] += (d & 1) ? -1 : 1;
+    if (q[d >> 1] < 0 || q[d >> 1] >= dims[size_t(d >> 1)]) return -1;
+    return (int64_t(q[2]) * dims[1] + q[1]) * dims[0] + q[0];
+  };
+  auto in = [&](int64_t c) { return c >= 0 && cells[size_t(c)]; };
+  std::vector<float> acc(size_t(n), 0.0f), next(size_t(n), 0.0f);
+  for (int64_t c = 0; c < n; ++c) {
+    if (!in(c)) continue;
+    int count = 0;
+    for (int d = 0; d < 6; ++d) count += in(neighbour(c, d));
+    acc[size_t(c)] = float(count);
+  }
+  float weight = 1.0f;
+  for (int j = 1; j <= 3; ++j) {
+    weight *= 0.1f;
+    for (int64_t c = 0; c < n; ++c) {
+      if (!in(c)) continue;
+      float sum = 0;
+      for (int d = 0; d < 6; ++d) {
+        const int64_t q = neighbour(c, d);
+        if (in(q)) sum += acc[size_t(q)];
+      }
+      next[size_t(c)] = acc[size_t(c)] + weight * sum;
+    }
+    for (int64_t c = 0; c < n; ++c)
+      if (in(c)) acc[size_t(c)] = next[size_t(c)];
+  }
+  return acc;
 }
 
 }  // namespace interlock::detail

@@ -1,6 +1,7 @@
 // voxel_components.h — connected pieces of the solid lattice points inside one voxel.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -11,5 +12,13 @@ namespace interlock::detail {
 /// Labels the solid points of an n^3 block (x fastest; n = K+1) by 6-connected component:
 /// label[p] = -1 for non-solid points, else 0..count-1 in order of first point. Returns count.
 int label_components(const std::vector<uint8_t>& solid, int n, std::vector<int32_t>& label);
+
+/// The largest face-connected component of `mask` over a grid (ties: the first found).
+std::vector<uint8_t> largest_component(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask);
+
+/// Song 2012's accessibility of every `cells` cell: a0 = face neighbours in the set, then
+/// three synchronous rounds a_j = a_{j-1} + 0.1^j * (sum of the neighbours' a_{j-1}).
+/// Low values mark cells at the tip of something (ALGORITHM.md §2.1). 0 outside the set.
+std::vector<float> accessibility(const std::array<int, 3>& dims, const std::vector<uint8_t>& cells);
 
 }  // namespace interlock::detail

@@ -270,8 +270,8 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   const GridSpec spec = grid.spec;
   const double h = spec.voxel_size;
   const TriMesh input = mesh;
-  std::vector<CellIndex> todo = undesired_cells(grid);
-  if (!options.enabled || todo.empty()) {
+  std::vector<CellIndex> pending = undesired_cells(grid);
+  if (!options.enabled || pending.empty()) {
     rep.tiny_after = rep.tiny_before;
     rep.disconnected_after = rep.disconnected_before;
     rep.faces_after = int64_t(mesh.triangles.size());
@@ -287,17 +287,17 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   // rebuilt only when remeshing changes the connectivity.
   std::unique_ptr<cgal::SurfaceChecker> checker;
   std::unique_ptr<VertexFaces> incident;
-  for (int round = 0; round < options.max_rounds && !todo.empty(); ++round) {
+  for (int round = 0; round < options.max_rounds && !pending.empty(); ++round) {
     rep.rounds = round + 1;
     // Fine, regular triangles around the voxels to fix, so Eq. (1) moves only local surface.
     Stopwatch watch;
-    const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, todo, remeshed_cells);
+    const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, pending, remeshed_cells);
     if (!coarse.empty()) {
       auto remeshed = cgal::remesh_isotropic(mesh, coarse, target_edge, options.remesh_iterations);
       if (!remeshed) return remeshed.error();
       rep.faces_remeshed += int64_t(coarse.size());
       mesh = std::move(remeshed).value();
-      for (CellIndex c : todo) mark_around(spec, c, changed_cells);
+      for (CellIndex c : pending) mark_around(spec, c, changed_cells);
       checker.reset();
     }
     if (!checker) {
@@ -308,7 +308,7 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
     auto index = std::make_unique<SpatialIndex>(mesh, spec, 0.5 * h);
     std::vector<int64_t> stamp(mesh.vertices.size(), -1), face_stamp(mesh.triangles.size(), -1);
     double drift = 0;  // bound on any vertex's motion since `index` was built
-    for (CellIndex cell : todo) {
+    for (CellIndex cell : pending) {
       const auto xyz = spec.cell_coords(cell);
       const bool tiny = grid.cells[size_t(cell)].tiny;
       std::vector<std::pair<int32_t, Vec3>> saved;  // first position of every vertex this cell moves
@@ -383,7 +383,7 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
     }
     rep.seconds_deform += watch.lap();
     grid = sample_voxels(mesh, spec, sample_options);
-    todo = undesired_cells(grid);
+    pending = undesired_cells(grid);
     rep.seconds_resample += watch.lap();
   }
   Stopwatch check_watch;

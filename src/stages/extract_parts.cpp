@@ -8,6 +8,7 @@
 
 #include "interlock/random.h"
 #include "interlock/timer.h"
+#include "detail/voxel_components.h"
 #include "interlock/verify_interlocking.h"
 
 namespace interlock {
@@ -80,7 +81,6 @@ class Extractor {
   Rng& rng() { return rng_; }
 
  private:
-  // --- grid -----------------------------------------------------------------------------
   CellIndex step(CellIndex c, int d) const {
     int q[3] = {c % dims_[0], (c / dims_[0]) % dims_[1], c / (dims_[0] * dims_[1])};
     q[d >> 1] += (d & 1) ? -1 : 1;
@@ -113,34 +113,12 @@ class Extractor {
     return last;
   }
 
-  // --- accessibility (P12: alpha 0.1, three rounds) ----------------------------------------
   void accessibility() {
-    acc_.assign(size_t(cells_), 0.0f);
-    for (int64_t c = 0; c < cells_; ++c) {
-      if (!in_r(CellIndex(c))) continue;
-      int count = 0;
-      for (int d = 0; d < 6; ++d) count += in_r(step(CellIndex(c), d));
-      acc_[size_t(c)] = float(count);
-    }
-    std::vector<float> next(acc_.size());
-    float weight = 1.0f;
-    for (int j = 1; j <= 3; ++j) {
-      weight *= 0.1f;
-      for (int64_t c = 0; c < cells_; ++c) {
-        if (!in_r(CellIndex(c))) continue;
-        float sum = 0;
-        for (int d = 0; d < 6; ++d) {
-          const CellIndex q = step(CellIndex(c), d);
-          if (in_r(q)) sum += acc_[size_t(q)];
-        }
-        next[size_t(c)] = acc_[size_t(c)] + weight * sum;
-      }
-      for (int64_t c = 0; c < cells_; ++c)
-        if (in_r(CellIndex(c))) acc_[size_t(c)] = next[size_t(c)];
-    }
+    std::vector<uint8_t> remainder(size_t(cells_), 0);
+    for (int64_t c = 0; c < cells_; ++c) remainder[size_t(c)] = label_[size_t(c)] == 0;
+    acc_ = detail::accessibility(dims_, remainder);
   }
 
-  // --- sets ------------------------------------------------------------------------------
   /// Adds the remainder cells on the +d ray of every member (removability along d).
   void close_under_rays(std::vector<CellIndex>& set, std::vector<uint8_t>& in_set, int d) const {
     const size_t n = set.size();
@@ -172,6 +150,23 @@ class Extractor {
     return e[0] <= w[0] && e[1] <= w[1] && e[2] <= w[2];
   }
 
+  /// Cells reached from `start` through face neighbours that satisfy `inside`.
+  template <class Inside>
+  int64_t reach(CellIndex start, Inside&& inside) {
+    const uint32_t s = next_stamp();
+    std::vector<CellIndex> queue{start};
+    stamp_[size_t(start)] = s;
+    for (size_t h = 0; h < queue.size(); ++h)
+      for (int d = 0; d < 6; ++d) {
+        const CellIndex q = step(queue[h], d);
+        if (q >= 0 && inside(q) && stamp_[size_t(q)] != s) {
+          stamp_[size_t(q)] = s;
+          queue.push_back(q);
+        }
+      }
+    return int64_t(queue.size());
+  }
+
   /// Whether the remainder minus `in_set` is non-empty and face-connected.
   bool remainder_connected(const std::vector<uint8_t>& in_set) {
     CellIndex start = -1;
@@ -181,19 +176,7 @@ class Extractor {
         ++total;
         if (start < 0) start = CellIndex(c);
       }
-    if (start < 0) return false;
-    const uint32_t s = next_stamp();
-    std::vector<CellIndex> queue{start};
-    stamp_[size_t(start)] = s;
-    for (size_t h = 0; h < queue.size(); ++h)
-      for (int d = 0; d < 6; ++d) {
-        const CellIndex q = step(queue[h], d);
-        if (in_r(q) && !in_set[size_t(q)] && stamp_[size_t(q)] != s) {
-          stamp_[size_t(q)] = s;
-          queue.push_back(q);
-        }
-      }
-    return int64_t(queue.size()) == total;
+    return start >= 0 && reach(start, [&](CellIndex q) { return in_r(q) && !in_set[size_t(q)]; }) == total;
   }
 
   /// Shortest path (BFS) through remainder cells not `blocked`, from any `sources` cell to
@@ -393,18 +376,7 @@ class Extractor {
 
   /// Whether the piece is one face-connected set.
   bool piece_connected(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece) {
-    const uint32_t s = next_stamp();
-    std::vector<CellIndex> queue{piece.front()};
-    stamp_[size_t(piece.front())] = s;
-    for (size_t h = 0; h < queue.size(); ++h)
-      for (int d = 0; d < 6; ++d) {
-        const CellIndex q = step(queue[h], d);
-        if (q >= 0 && in_piece[size_t(q)] && stamp_[size_t(q)] != s) {
-          stamp_[size_t(q)] = s;
-          queue.push_back(q);
-        }
-      }
-    return queue.size() == piece.size();
+    return reach(piece.front(), [&](CellIndex q) { return bool(in_piece[size_t(q)]); }) == int64_t(piece.size());
   }
 
   // --- the key (P12 K1..K6) ----------------------------------------------------------------
@@ -580,51 +552,13 @@ class Extractor {
 
 }  // namespace
 
-namespace {
-
-/// The largest face-connected component of `mask` (ties: the first found).
-std::vector<uint8_t> largest_component(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask) {
-  const int64_t cells = int64_t(dims[0]) * dims[1] * dims[2];
-  std::vector<int32_t> comp(size_t(cells), -1);
-  std::vector<int64_t> sizes;
-  std::vector<CellIndex> queue;
-  for (int64_t c0 = 0; c0 < cells; ++c0) {
-    if (!mask[size_t(c0)] || comp[size_t(c0)] >= 0) continue;
-    const int32_t id = int32_t(sizes.size());
-    queue.assign(1, CellIndex(c0));
-    comp[size_t(c0)] = id;
-    for (size_t h = 0; h < queue.size(); ++h) {
-      const CellIndex c = queue[h];
-      const int q[3] = {c % dims[0], (c / dims[0]) % dims[1], c / (dims[0] * dims[1])};
-      for (int d = 0; d < 6; ++d) {
-        int r[3] = {q[0], q[1], q[2]};
-        r[d >> 1] += (d & 1) ? -1 : 1;
-        if (r[d >> 1] < 0 || r[d >> 1] >= dims[size_t(d >> 1)]) continue;
-        const CellIndex n = (r[2] * dims[1] + r[1]) * dims[0] + r[0];
-        if (mask[size_t(n)] && comp[size_t(n)] < 0) {
-          comp[size_t(n)] = id;
-          queue.push_back(n);
-        }
-      }
-    }
-    sizes.push_back(int64_t(queue.size()));
-  }
-  std::vector<uint8_t> out(size_t(cells), 0);
-  if (sizes.empty()) return out;
-  const int32_t best = int32_t(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-  for (int64_t c = 0; c < cells; ++c) out[size_t(c)] = comp[size_t(c)] == best;
-  return out;
-}
-
-}  // namespace
-
 Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal_cells,
                                     const ExtractOptions& options) {
   Stopwatch watch;
   const int64_t cells = int64_t(dims[0]) * dims[1] * dims[2];
   // The pieces grow in one face-connected volume; smaller islands of internal voxels are
   // left out here and attached later like boundary voxels.
-  const std::vector<uint8_t> internal = largest_component(dims, internal_cells);
+  const std::vector<uint8_t> internal = detail::largest_component(dims, internal_cells);
   const int64_t domain = std::count(internal.begin(), internal.end(), uint8_t(1));
   if (options.parts < 2) return make_error(ErrorCode::InvalidArgument, "--parts must be at least 2");
   if (options.group_size < 3) return make_error(ErrorCode::InvalidArgument, "--group-size must be at least 3");
