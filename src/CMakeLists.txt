@@ -26,6 +26,7 @@ add_library(interlock_core STATIC
   stages/saliency_graph.cpp
   verify/verify_interlocking.cpp
   stages/extract_parts.cpp
+  stages/extractor_grow.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp
   stages/choose_grid.cpp

@@ -31,7 +31,7 @@ struct ExtractOptions {
   int group_size = 3;                         ///< K of the local test (3 = recursive)
   std::array<int, 3> build_volume{0, 0, 0};   ///< per part, in voxels, any axis order; 0 = none
   uint64_t seed = 1;
-  int max_restarts = 200;                     ///< whole restarts before giving up
+  int max_restarts = 5000;                    ///< whole restarts before giving up
   double time_limit_s = 20;                   ///< wall-clock budget
   double beta = 3;                            ///< growth sharpness (P12: 1..6)
   double size_tolerance = 0.15;               ///< a piece may exceed its target by this fraction
