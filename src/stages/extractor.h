@@ -94,6 +94,12 @@ class Extractor {
     return int64_t(queue.size());
   }
 
+  /// Whether removing `c` (already marked in `removed`) keeps its remaining face neighbours
+  /// joined inside its 3x3x3 block: 1 yes (then the remainder stays connected), -1 unknown.
+  int locally_connected_without(CellIndex c, const std::vector<uint8_t>& removed);
+  /// Marks `cells` in `in_set` if the remainder minus `in_set` stays connected (it must be
+  /// connected before); otherwise leaves `in_set` unchanged and returns false.
+  bool removal_keeps_remainder_connected(const std::vector<CellIndex>& cells, std::vector<uint8_t>& in_set);
   /// Whether the remainder minus `in_set` is non-empty and face-connected.
   bool remainder_connected(const std::vector<uint8_t>& in_set);
 

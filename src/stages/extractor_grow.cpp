@@ -39,6 +39,67 @@ bool Extractor::box_fits(const std::vector<CellIndex>& set) const {
   return e[0] <= w[0] && e[1] <= w[1] && e[2] <= w[2];
 }
 
+int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>& removed) {
+  // The cell's remaining face neighbours must be joined to each other through remainder
+  // cells that are not removed. Checked inside the 3x3x3 block around the cell only.
+  CellIndex targets[6];
+  int count = 0;
+  for (int d = 0; d < 6; ++d) {
+    const CellIndex q = step(c, d);
+    if (in_r(q) && !removed[size_t(q)]) targets[count++] = q;
+  }
+  if (count <= 1) return 1;
+  // Constant-time first: are the neighbours joined inside the 3x3x3 block?
+  {
+    const int x0 = c % dims_[0], y0 = (c / dims_[0]) % dims_[1], z0 = c / (dims_[0] * dims_[1]);
+    auto alive = [&](int dx, int dy, int dz) {
+      const int x = x0 + dx, y = y0 + dy, z = z0 + dz;
+      if ((!dx && !dy && !dz) || x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return false;
+      const CellIndex q = (z * dims_[1] + y) * dims_[0] + x;
+      return in_r(q) && !removed[size_t(q)];
+    };
+    bool seen[27] = {};
+    int queue[27], head = 0, tail = 0;
+    const CellIndex t0 = targets[0];
+    const int sx = t0 % dims_[0] - x0, sy = (t0 / dims_[0]) % dims_[1] - y0, sz = t0 / (dims_[0] * dims_[1]) - z0;
+    queue[tail++] = (sz + 1) * 9 + (sy + 1) * 3 + (sx + 1);
+    seen[queue[0]] = true;
+    while (head < tail) {
+      const int p = queue[head++];
+      const int px = p % 3 - 1, py = (p / 3) % 3 - 1, pz = p / 9 - 1;
+      const int nb[6][3] = {{px + 1, py, pz}, {px - 1, py, pz}, {px, py + 1, pz}, {px, py - 1, pz}, {px, py, pz + 1}, {px, py, pz - 1}};
+      for (const auto& q : nb) {
+        if (q[0] < -1 || q[1] < -1 || q[2] < -1 || q[0] > 1 || q[1] > 1 || q[2] > 1) continue;
+        const int qi = (q[2] + 1) * 9 + (q[1] + 1) * 3 + (q[0] + 1);
+        if (seen[qi] || !alive(q[0], q[1], q[2])) continue;
+        seen[qi] = true;
+        queue[tail++] = qi;
+      }
+    }
+    bool all = true;
+    for (int t = 1; t < count && all; ++t) {
+      const CellIndex tq = targets[t];
+      const int tx = tq % dims_[0] - x0, ty = (tq / dims_[0]) % dims_[1] - y0, tz = tq / (dims_[0] * dims_[1]) - z0;
+      all = seen[(tz + 1) * 9 + (ty + 1) * 3 + (tx + 1)];
+    }
+    if (all) return 1;
+  }
+  return -1;  // joined, if at all, outside the block: the caller asks a full BFS
+}
+
+bool Extractor::removal_keeps_remainder_connected(const std::vector<CellIndex>& cells, std::vector<uint8_t>& in_set) {
+  // Remove the cells one by one; while each one's neighbours stay locally joined, the
+  // remainder stays connected (the remainder is connected before). Otherwise ask a BFS.
+  int local = 1;  // 1 connected, 0 cut, -1 unknown
+  for (CellIndex c : cells) {
+    in_set[size_t(c)] = 1;
+    if (local == 1) local = locally_connected_without(c, in_set);
+  }
+  if (local == 1 || (local < 0 && remainder_connected(in_set))) return true;
+  for (CellIndex c : cells) in_set[size_t(c)] = 0;
+  return false;
+}
+
 bool Extractor::remainder_connected(const std::vector<uint8_t>& in_set) {
   CellIndex start = -1;
   int64_t total = 0;
@@ -130,7 +191,10 @@ bool Extractor::block_along(std::vector<CellIndex>& piece, std::vector<uint8_t>&
       if (blocked[size_t(c)]) bad = true;
       score += acc_[size_t(c)];
     }
-    if (bad || !remainder_connected(in_add)) continue;
+    if (bad) continue;
+    // Connectivity of the remainder: unmark the grown cells and remove them one by one.
+    for (CellIndex c : grown) in_add[size_t(c)] = 0;
+    if (!removal_keeps_remainder_connected(grown, in_add)) continue;
     std::vector<CellIndex> all(piece);
     all.insert(all.end(), grown.begin(), grown.end());
     if (!box_fits(all)) continue;
@@ -196,8 +260,7 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
       double pick = rng_.uniform() * total;
       size_t k = 0;
       while (k + 1 < weights.size() && pick >= weights[k]) pick -= weights[k++];
-      for (CellIndex c : sets[k]) in_piece[size_t(c)] = 1;
-      if (remainder_connected(in_piece)) {
+      if (removal_keeps_remainder_connected(sets[k], in_piece)) {
         for (CellIndex c : sets[k]) piece.push_back(c);
         added = true;
       } else {
