@@ -6,7 +6,7 @@ target_link_libraries(interlock_table2 PRIVATE interlock_core)
 target_compile_definitions(interlock_table2 PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 interlock_target_flags(interlock_table2)
 
-add_executable(interlock_bench voxelize_bench.cpp)
+add_executable(interlock_bench voxelize_bench.cpp interlock_bench.cpp)
 target_link_libraries(interlock_bench PRIVATE interlock_core benchmark::benchmark)
 target_compile_definitions(interlock_bench PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 interlock_target_flags(interlock_bench)

@@ -14,7 +14,7 @@ struct PaperModel {
   int disconnected, tiny, total_before, full, internal, boundary, total_after;  // Table 2
 };
 
-inline const PaperModel kPaperModels[] = {
+inline constexpr PaperModel kPaperModels[] = {
     {"Duck", "duck.obj", 11, "9x10x11", 2, 16, 547, 146, 270, 260, 530},
     {"Bimba", "bimba.obj", 11, "10x11x7", 3, 15, 425, 75, 206, 202, 408},
     {"Max Planck", "max_planck.obj", 11, "7x11x8", 1, 18, 364, 80, 170, 176, 346},

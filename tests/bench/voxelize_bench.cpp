@@ -87,7 +87,16 @@ void BM_Saliency(benchmark::State& state, const char* file, bool subdivide, size
   state.counters["vertices"] = double(mesh.vertices.size());
 }
 
+}  // namespace
+
+namespace interlock::bench {
+void register_extract_benchmarks();
+}
+
+namespace {
+
 int register_all() {
+  interlock::bench::register_extract_benchmarks();
   const size_t budget = SaliencyOptions{}.max_vertices;
   benchmark::RegisterBenchmark("Saliency/bunny.obj", BM_Saliency, "bunny.obj", false, budget)
       ->Unit(benchmark::kMillisecond)
