@@ -42,18 +42,21 @@ bool to_surface_mesh(const TriMesh& in, Mesh& out) {
 }
 
 TriMesh from_surface_mesh(const Mesh& m) {
+  // Vertex indices may have gaps (removed elements not yet collected): map them densely.
   TriMesh out;
-  std::map<Mesh::Vertex_index, int32_t> index;
+  std::vector<int32_t> index(m.num_vertices(), -1);  // num_vertices() counts removed slots too
+  out.vertices.reserve(m.number_of_vertices());
   for (auto v : m.vertices()) {
-    index[v] = static_cast<int32_t>(out.vertices.size());
+    index[v.idx()] = static_cast<int32_t>(out.vertices.size());
     const Point& p = m.point(v);
     out.vertices.push_back({p.x(), p.y(), p.z()});
   }
+  out.triangles.reserve(m.number_of_faces());
   for (auto f : m.faces()) {
     std::array<int32_t, 3> t{};
     int k = 0;
     for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) {
-      if (k < 3) t[static_cast<size_t>(k)] = index[v];
+      if (k < 3) t[static_cast<size_t>(k)] = index[v.idx()];
       ++k;
     }
     if (k == 3) out.triangles.push_back(t);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <thread>
 
 #include "cgal/surface_ops.h"
 #include "interlock/timer.h"
@@ -394,9 +395,6 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   // The deformed surface must still be a valid solid: check every face that meets a cell
   // where the surface was remeshed or moved (a face that could touch a changed face must).
   const std::vector<int32_t> near_changes = faces_in_marked_cells(mesh, spec, changed_cells);
-  if (!near_changes.empty() && checker->any_intersection(near_changes))
-    return make_error(ErrorCode::GeometryFailure,
-                      "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)");
   std::vector<uint8_t> seen(mesh.vertices.size(), 0);
   std::vector<Vec3> changed_points;
   for (int32_t f : near_changes)
@@ -405,7 +403,14 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
         seen[size_t(v)] = 1;
         changed_points.push_back(mesh.vertices[size_t(v)]);
       }
-  rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points);
+  // The two checks are independent and read-only: run them side by side.
+  bool folded = false;
+  std::thread distance([&] { rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points); });
+  folded = !near_changes.empty() && checker->any_intersection(near_changes);
+  distance.join();
+  if (folded)
+    return make_error(ErrorCode::GeometryFailure,
+                      "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)");
   rep.max_displacement_voxels = rep.max_displacement_mm / h;
   rep.seconds_check = check_watch.seconds();
   out.mesh = std::move(mesh);
