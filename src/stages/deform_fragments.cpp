@@ -406,7 +406,12 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   // The two checks are independent and read-only: run them side by side.
   bool folded = false;
   std::thread distance([&] { rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points); });
-  folded = !near_changes.empty() && checker->any_intersection(near_changes);
+  try {
+    folded = !near_changes.empty() && checker->any_intersection(near_changes);
+  } catch (...) {
+    distance.join();
+    throw;
+  }
   distance.join();
   if (folded)
     return make_error(ErrorCode::GeometryFailure,
