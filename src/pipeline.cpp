@@ -65,6 +65,10 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
                 deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample));
   r.deformation = deformed.report;
   r.after_deformation = count(deformed.grid);
+  if (r.after_deformation.tiny || r.after_deformation.disconnected)
+    r.warnings.push_back("deformation left " + std::to_string(r.after_deformation.tiny) + " tiny and " +
+                         std::to_string(r.after_deformation.disconnected) +
+                         " disconnected voxels (they become boundary voxels); another --seed or --resolution may clear them");
   done("deform");
 
   // 5. Internal and boundary voxels, shape connection graph.

@@ -70,6 +70,7 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"max_displacement_voxels", d.max_displacement_voxels}}},
       {"timings_s", timings},
       {"peak_rss_kib", r.peak_rss_kib},
+      {"warnings", r.warnings},
   };
   return j.dump(2);
 }

@@ -54,6 +54,7 @@ struct PipelineResult {
   int64_t saliency_edges = 0, strong_saliency_edges = 0;  ///< strong: product > 0.25
   std::vector<StageTime> timings;
   int64_t peak_rss_kib = 0;
+  std::vector<std::string> warnings;  ///< things the user should know (printed on stderr)
   // The data the next stages consume.
   TriMesh model;  ///< the deformed model, in mm
   VoxelGrid voxels;

@@ -48,9 +48,12 @@ int run(int argc, char** argv) {
     std::cerr << "error: " << result.error().message << "\n";
     return exit_code(result.error().code);
   }
-  if (!opts.quiet)
+  if (!opts.quiet) {
     for (const std::string& w : result.value().input.warnings)
       std::cerr << "warning: " << result.value().input.path << ": " << w << "\n";
+    for (const std::string& w : result.value().warnings)
+      std::cerr << "warning: " << result.value().input.path << ": " << w << "\n";
+  }
   if (opts.json) std::cout << pipeline_report_json(result.value(), opts.pipeline) << "\n";
   else cli::print_pipeline_summary(std::cout, result.value());
   return 0;
