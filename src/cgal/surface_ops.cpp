@@ -5,7 +5,6 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
@@ -173,21 +172,6 @@ Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>
   m.collect_garbage();
   if (!CGAL::is_closed(m)) return make_error(ErrorCode::GeometryFailure, "remeshing opened the surface");
   return from_surface_mesh(m);
-}
-
-bool does_self_intersect_near(const TriMesh& mesh, const std::vector<int32_t>& faces) {
-  Mesh m;
-  if (!to_surface_mesh(mesh, m)) return true;
-  // CGAL tests pairs within one face range; the range is the listed faces plus every face
-  // whose box meets their common box, so a moved face is tested against all its neighbours.
-  if (faces.empty()) return false;
-  CGAL::Bbox_3 region;
-  for (int32_t f : faces)
-    region += PMP::face_bbox(Mesh::Face_index(static_cast<Mesh::size_type>(f)), m);
-  std::vector<Mesh::Face_index> range;
-  for (auto f : m.faces())
-    if (CGAL::do_overlap(region, PMP::face_bbox(f, m))) range.push_back(f);
-  return PMP::does_self_intersect(range, m);
 }
 
 double max_distance_to_surface(const TriMesh& reference, const std::vector<Vec3>& points) {

@@ -56,10 +56,6 @@ bool does_self_intersect(const TriMesh& mesh);
 Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
                                  int iterations);
 
-/// Whether any face of the list intersects any face of the mesh (other than along a shared
-/// edge or vertex). Same precondition as above.
-bool does_self_intersect_near(const TriMesh& mesh, const std::vector<int32_t>& faces);
-
 /// The largest distance from any of `points` to the surface of `reference` (AABB tree).
 double max_distance_to_surface(const TriMesh& reference, const std::vector<Vec3>& points);
 

@@ -94,18 +94,8 @@ bool Extractor::extract_key(int64_t target, Piece& out) {
     // K6: confirm.
     if (!piece_connected(piece, in_piece) || !remainder_connected(in_piece) || !box_fits(piece)) continue;
     bool blocked_all = true;
-    for (int e = 0; e < 6 && blocked_all; ++e) {
-      if (e == d1) continue;
-      bool hit = false;
-      for (CellIndex c : piece) {
-        const CellIndex q = step(c, e);
-        if (in_r(q) && !in_piece[size_t(q)]) {
-          hit = true;
-          break;
-        }
-      }
-      blocked_all = hit;
-    }
+    for (int e = 0; e < 6 && blocked_all; ++e)
+      if (e != d1) blocked_all = remainder_contact(piece, in_piece, e) >= 0;
     if (!blocked_all) continue;
     out.cells = std::move(piece);
     out.dir = d1;
@@ -182,16 +172,13 @@ bool Extractor::extract_next(const std::vector<Piece>& pieces, int64_t target, P
     // remainder alone (it must not move out together with it).
     for (int q = 0; q < 6 && ok; ++q) {
       if (q == d) continue;
-      CellIndex contact = -1;
+      const CellIndex contact = remainder_contact(piece, in_piece, q);
       bool by_prev = false;
-      for (CellIndex c : piece) {
-        const CellIndex v = step(c, q);
-        if (in_r(v) && !in_piece[size_t(v)]) {
-          contact = v;
-          break;
+      if (contact < 0 && q != prev.dir)
+        for (CellIndex c : piece) {
+          const CellIndex v = step(c, q);
+          by_prev = by_prev || (v >= 0 && label_[size_t(v)] == prev_label);
         }
-        if (v >= 0 && label_[size_t(v)] == prev_label && q != prev.dir) by_prev = true;
-      }
       if (contact >= 0) {
         below(anchor(contact, q), d, forbid);
         if (forbid[size_t(seed.s)]) ok = false;

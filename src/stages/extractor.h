@@ -35,7 +35,6 @@ class Extractor {
   bool attempt(std::vector<Piece>& pieces);
 
   bool timed_out() const { return watch_.seconds() > o_.time_limit_s; }
-  Rng& rng() { return rng_; }
 
  private:
   CellIndex step(CellIndex c, int d) const {
@@ -45,6 +44,15 @@ class Extractor {
     return (q[2] * dims_[1] + q[1]) * dims_[0] + q[0];
   }
   bool in_r(CellIndex c) const { return c >= 0 && label_[size_t(c)] == 0; }
+  /// A remainder cell (not in the piece) right next to the piece along e, or -1: the
+  /// contact that blocks the piece along e.
+  CellIndex remainder_contact(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece, int e) const {
+    for (CellIndex c : piece) {
+      const CellIndex q = step(c, e);
+      if (in_r(q) && !in_piece[size_t(q)]) return q;
+    }
+    return -1;
+  }
   uint32_t next_stamp() {
     if (++stamp_value_ == 0) {
       std::fill(stamp_.begin(), stamp_.end(), 0);

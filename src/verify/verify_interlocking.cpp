@@ -169,17 +169,13 @@ VerifyReport verify_interlocking(const PartLayout& layout, const VerifyOptions& 
   // Connectivity and boxes.
   std::vector<uint8_t> seen(size_t(cells), 0);
   std::vector<std::array<int, 6>> box(size_t(n) + 1, {d[0], d[1], d[2], -1, -1, -1});
-  std::vector<uint8_t> started(size_t(n) + 1, 0);
+  std::vector<int> pieces(size_t(n) + 1, 0);       // face-connected components per part
+  std::vector<CellIndex> second(size_t(n) + 1, -1);  // a cell of a part's second component
   std::vector<CellIndex> queue;
   for (int64_t c0 = 0; c0 < cells; ++c0) {
     const int l = layout.labels[size_t(c0)];
     if (l == 0 || seen[size_t(c0)]) continue;
-    if (started[size_t(l)]) {
-      fail({"connected", "part " + std::to_string(l) + " is not face-connected", {l}, -1, {CellIndex(c0)}});
-      seen[size_t(c0)] = 1;
-      continue;
-    }
-    started[size_t(l)] = 1;
+    if (++pieces[size_t(l)] == 2) second[size_t(l)] = CellIndex(c0);
     queue.assign(1, CellIndex(c0));
     seen[size_t(c0)] = 1;
     for (size_t h = 0; h < queue.size(); ++h) {
@@ -199,12 +195,15 @@ VerifyReport verify_interlocking(const PartLayout& layout, const VerifyOptions& 
       }
     }
   }
-  // A part seen twice as a start was reported once per extra component; merge duplicates.
+  for (int k = 1; k <= n; ++k)
+    if (pieces[size_t(k)] > 1)
+      fail({"connected",
+            "part " + std::to_string(k) + " is not face-connected: " + std::to_string(pieces[size_t(k)]) + " pieces",
+            {k}, -1, {second[size_t(k)]}});
   if (options.build_volume[0] > 0) {
     std::array<int, 3> w = options.build_volume;
     std::sort(w.begin(), w.end());
     for (int k = 1; k <= n; ++k) {
-      // Boxes of disconnected parts cover only their first component; connectivity failed anyway.
       std::array<int, 3> e = {box[size_t(k)][3] - box[size_t(k)][0] + 1, box[size_t(k)][4] - box[size_t(k)][1] + 1,
                               box[size_t(k)][5] - box[size_t(k)][2] + 1};
       std::sort(e.begin(), e.end());

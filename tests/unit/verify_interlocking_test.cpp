@@ -214,7 +214,13 @@ TEST(VerifyInterlocking, DisconnectedPartsBuildVolumeAndBadLabels) {
   PartLayout split = p;
   split.labels[0] = 3;  // a lone cell of part 3 in the corner
   r = verify_interlocking(split, {});
-  EXPECT_TRUE(std::any_of(r.failures.begin(), r.failures.end(), [](const VerifyFailure& f) { return f.check == "connected"; }));
+  EXPECT_EQ(std::count_if(r.failures.begin(), r.failures.end(), [](const VerifyFailure& f) { return f.check == "connected"; }),
+            1)
+      << "one report per disconnected part";
+  const auto conn = std::find_if(r.failures.begin(), r.failures.end(), [](const VerifyFailure& f) { return f.check == "connected"; });
+  ASSERT_NE(conn, r.failures.end());
+  EXPECT_EQ(conn->parts, (std::vector<int>{3}));
+  EXPECT_NE(conn->message.find("2 pieces"), std::string::npos) << conn->message;
   PartLayout bad = p;
   bad.labels[5] = 9;
   r = verify_interlocking(bad, {});
