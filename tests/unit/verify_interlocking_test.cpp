@@ -214,13 +214,15 @@ TEST(VerifyInterlocking, DisconnectedPartsBuildVolumeAndBadLabels) {
   PartLayout split = p;
   split.labels[0] = 3;  // a lone cell of part 3 in the corner
   r = verify_interlocking(split, {});
-  EXPECT_EQ(std::count_if(r.failures.begin(), r.failures.end(), [](const VerifyFailure& f) { return f.check == "connected"; }),
-            1)
-      << "one report per disconnected part";
-  const auto conn = std::find_if(r.failures.begin(), r.failures.end(), [](const VerifyFailure& f) { return f.check == "connected"; });
-  ASSERT_NE(conn, r.failures.end());
-  EXPECT_EQ(conn->parts, (std::vector<int>{3}));
-  EXPECT_NE(conn->message.find("2 pieces"), std::string::npos) << conn->message;
+  // Cell 0 leaves part 2 too: its neighbour (0,1,0) was joined to part 2 only through it.
+  // Each split part is reported once, with its piece count.
+  std::vector<int> split_parts;
+  for (const VerifyFailure& f : r.failures)
+    if (f.check == "connected") {
+      split_parts.insert(split_parts.end(), f.parts.begin(), f.parts.end());
+      EXPECT_NE(f.message.find("2 pieces"), std::string::npos) << f.message;
+    }
+  EXPECT_EQ(split_parts, (std::vector<int>{2, 3}));
   PartLayout bad = p;
   bad.labels[5] = 9;
   r = verify_interlocking(bad, {});
