@@ -27,6 +27,9 @@ add_library(interlock_core STATIC
   verify/verify_interlocking.cpp
   stages/extract_parts.cpp
   stages/extractor_grow.cpp
+  stages/extractor_pieces.cpp
+  stages/balance_parts.cpp
+  stages/assembly_file.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp
   stages/choose_grid.cpp
@@ -41,7 +44,7 @@ target_link_libraries(interlock_core PUBLIC Threads::Threads
   PRIVATE interlock_io interlock_cgal nlohmann_json::nlohmann_json nanoflann::nanoflann)
 interlock_target_flags(interlock_core)
 
-add_library(interlock_cli STATIC cli/parse_args.cpp cli/help_text.cpp cli/print_report.cpp)
+add_library(interlock_cli STATIC cli/parse_args.cpp cli/help_text.cpp cli/print_report.cpp cli/verify_command.cpp)
 target_include_directories(interlock_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_cli PUBLIC interlock_core PRIVATE CLI11::CLI11)
 interlock_target_flags(interlock_cli)

@@ -3,6 +3,7 @@
 
 #include <sys/resource.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "interlock/timer.h"
@@ -92,8 +93,53 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
     if (st) st = dump_saliency(options.dump_dir + "/saliency.ply", r.input_mesh, r.saliency.per_vertex);
     if (!st) return st.error();
   }
+  if (options.stop_before_extraction) {
+    r.peak_rss_kib = peak_rss_kib();
+    return r;
+  }
+
+  // 7. Interlocking parts from the internal voxels (paper section 5, step 1; Song 2012),
+  //    each within the printer's volume less a margin for the boundary voxels added later.
+  ExtractOptions extract = options.extraction;
+  extract.seed = options.grid.seed;
+  INTERLOCK_TRY(r.build_volume_voxels, build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size));
+  extract.build_volume = r.build_volume_voxels;
+  std::vector<uint8_t> internal(r.classes.roles.size());
+  for (size_t c = 0; c < internal.size(); ++c) internal[c] = r.classes.roles[c] == CellRole::Internal;
+  INTERLOCK_TRY(r.parts, extract_parts(r.grid.dims, internal, extract));
+  r.has_parts = true;
+  done("extract");
+
+  // 8. The independent verifier, on every run: nothing unverified goes further.
+  VerifyOptions verify;
+  verify.group_size = extract.group_size;
+  verify.build_volume = extract.build_volume;
+  r.verification = verify_interlocking(r.parts.layout, verify);
+  if (!r.verification.ok)
+    return make_error(ErrorCode::Internal, "the extracted layout failed verification: " +
+                                               r.verification.failures.front().message);
+  done("verify");
+  if (!options.dump_dir.empty()) {
+    Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);
+    if (!st) return st.error();
+  }
   r.peak_rss_kib = peak_rss_kib();
   return r;
+}
+
+Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size) {
+  std::array<int, 3> v{0, 0, 0};
+  if (mm[0] <= 0 && mm[1] <= 0 && mm[2] <= 0) return v;
+  for (int a = 0; a < 3; ++a) {
+    // Two voxels per axis stay free for the boundary voxels attached around the parts.
+    v[size_t(a)] = int(std::floor(mm[size_t(a)] / voxel_size + 1e-9)) - kBoundaryMarginVoxels;
+    if (v[size_t(a)] < 1)
+      return make_error(ErrorCode::InvalidArgument,
+                        "the build volume is too small for the voxel size: " + std::to_string(mm[size_t(a)]) +
+                            " mm holds fewer than " + std::to_string(kBoundaryMarginVoxels + 1) + " voxels of " +
+                            std::to_string(voxel_size) + " mm; use a larger --resolution");
+  }
+  return v;
 }
 
 }  // namespace interlock

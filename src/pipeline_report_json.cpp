@@ -17,6 +17,28 @@ nlohmann::ordered_json counts(const VoxelCounts& c, bool classified) {
   return j;
 }
 
+nlohmann::ordered_json parts_object(const PipelineResult& r) {
+  if (!r.has_parts) return nullptr;
+  const PartLayout& layout = r.parts.layout;
+  std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
+  for (PartId l : layout.labels) ++size[size_t(l)];
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (int k = 1; k <= layout.part_count; ++k) {
+    const int d = layout.directions[size_t(k - 1)];
+    list.push_back({{"rank", k},
+                    {"removal_direction", d >= 0 ? nlohmann::ordered_json(direction_name(d)) : nullptr},
+                    {"voxel_count", size[size_t(k)]}});
+  }
+  return {{"count", layout.part_count},
+          {"verified", r.verification.ok},
+          {"build_volume_voxels", r.build_volume_voxels},
+          {"restarts", r.parts.restarts},
+          {"balance_moves", r.parts.balance_moves},
+          {"size_ratio", r.parts.size_ratio},
+          {"unassigned_internal_voxels", r.parts.excluded_cells},
+          {"list", list}};
+}
+
 }  // namespace
 
 std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions& o) {
@@ -42,7 +64,11 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"tiny_volume", o.grid.sample.tiny_volume},
         {"internal_min_volume", o.classify.internal_min_volume},
         {"tiny_contact", o.classify.tiny_contact},
-        {"deform", o.deform.enabled}}},
+        {"deform", o.deform.enabled},
+        {"parts", o.extraction.parts},
+        {"group_size", o.extraction.group_size},
+        {"build_volume_mm", o.build_volume_mm},
+        {"time_limit_s", o.extraction.time_limit_s}}},
       {"grid",
        {{"origin_mm", {r.grid.origin.x, r.grid.origin.y, r.grid.origin.z}},
         {"voxel_size_mm", r.grid.voxel_size},
@@ -68,6 +94,7 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"faces_after", d.faces_after},
         {"max_displacement_mm", d.max_displacement_mm},
         {"max_displacement_voxels", d.max_displacement_voxels}}},
+      {"parts", parts_object(r)},
       {"timings_s", timings},
       {"peak_rss_kib", r.peak_rss_kib},
       {"warnings", r.warnings},

@@ -31,6 +31,7 @@ add_executable(interlock_data_tests
   data/ray_parity_oracle_test.cpp
   data/voxelize_models_test.cpp
   data/saliency_models_test.cpp
+  data/extract_models_test.cpp
   cli/cli_test.cpp)
 target_link_libraries(interlock_data_tests PRIVATE interlock_test_support interlock_cli interlock_cgal nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(interlock_data_tests interlock)

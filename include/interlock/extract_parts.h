@@ -7,13 +7,19 @@
 //      their removal directions; cells outside the domain stay 0. Every result has passed
 //      verify_interlocking (group size as asked, build volume as asked) before it is
 //      returned.
-// Method per piece: a seed where the piece can leave along its direction, blocked by its
-// predecessor; blocker/blockee pairs and shortest paths make it blocked in the other
-// directions, anchors keep it blocked while it grows towards its target size by
-// accessibility-weighted random growth; it is accepted by the exact local test C_j^K (the
-// group's blocking graph: the remainder reachable from the new piece in all six
-// directions), removability along its direction and a connected remainder. Failures retry
-// other seeds, then restart with a new random stream, within the budget.
+// Method per piece (P12): a seed where the piece can leave along its direction, blocked by
+// its predecessor; blocker/blockee pairs and shortest paths make it blocked in the other
+// directions, anchors keep it blocked while it grows by accessibility-weighted random
+// growth; every size on the way (from a fraction of the target to 1 + size_tolerance of
+// it) is a candidate if it passes the exact local test C_j^K (the group's blocking graph:
+// the remainder reachable from the new piece in all six directions), is connected and
+// leaves a connected remainder.
+// Search: candidates are ranked by how compact they leave the remainder (new surface, and
+// above all new thin "wire" cells that could never block a later piece); a depth-first
+// search tries the best few per piece and backtracks, restarts draw new keys. The piece
+// sizes are then evened out by single-voxel moves between neighbouring parts, each kept
+// only if the verifier still passes. The last part (the base holding the others) may stay
+// larger than the rest.
 // Fails: ErrorCode::NoSolution with a hint.
 #pragma once
 
@@ -34,7 +40,8 @@ struct ExtractOptions {
   int max_restarts = 5000;                    ///< whole restarts before giving up
   double time_limit_s = 20;                   ///< wall-clock budget
   double beta = 3;                            ///< growth sharpness (P12: 1..6)
-  double size_tolerance = 0.15;               ///< a piece may exceed its target by this fraction
+  double size_tolerance = 0.15;               ///< a piece may exceed its target by this fraction;
+                                              ///< balancing aims at mean * (1 ± this)
 };
 
 struct ExtractResult {
@@ -42,6 +49,8 @@ struct ExtractResult {
   int restarts = 0;
   int64_t excluded_cells = 0;  ///< internal cells outside the largest connected component (left unassigned)
   double seconds = 0;
+  int balance_moves = 0;       ///< voxels moved between parts after the search to even sizes
+  double size_ratio = 0;       ///< largest / smallest part, after balancing
 };
 
 Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal,

@@ -1,8 +1,8 @@
 // pipeline.h — the whole run, stage by stage, as the paper's Figure 2 lays it out.
 //
 //   load -> choose voxel size -> sample -> deform -> classify, shape graph -> saliency and
-//   saliency graph -> (extract -> attach
-//   -> seams -> clearance -> CSG -> write: later issues)
+//   saliency graph -> extract interlocking parts on the internal voxels -> verify
+//   -> (attach -> seams -> clearance -> CSG -> write: later issues)
 //
 // Stages never print; the caller gets a StageEvent after each stage (for progress) and the
 // PipelineResult at the end.
@@ -15,9 +15,11 @@
 #include "interlock/choose_grid.h"
 #include "interlock/classify_voxels.h"
 #include "interlock/deform_fragments.h"
+#include "interlock/extract_parts.h"
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_saliency.h"
 #include "interlock/saliency_graph.h"
+#include "interlock/verify_interlocking.h"
 #include "interlock/result.h"
 
 namespace interlock {
@@ -29,6 +31,9 @@ struct PipelineOptions {
   DeformOptions deform;
   ClassifyOptions classify;
   SaliencyOptions saliency;
+  ExtractOptions extraction;  ///< parts, group size, time limit (seed: grid.seed; build volume: below)
+  std::array<double, 3> build_volume_mm{0, 0, 0};  ///< the printer's, any orientation; 0 = none
+  bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
 };
 
@@ -61,6 +66,11 @@ struct PipelineResult {
   VoxelClasses classes;
   SaliencyGraph saliency_graph;
   TriMesh input_mesh;  ///< the checked input, in mm (what saliency was computed on)
+  // Extraction (absent with stop_before_extraction).
+  bool has_parts = false;
+  std::array<int, 3> build_volume_voxels{0, 0, 0};  ///< what the internal parts must fit
+  ExtractResult parts;
+  VerifyReport verification;  ///< the independent check of the layout the run keeps
 };
 
 using StageCallback = std::function<void(const StageTime&)>;
@@ -70,6 +80,11 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
 /// The run report as JSON (what `interlock --json` prints).
 std::string pipeline_report_json(const PipelineResult& result, const PipelineOptions& options);
 
+/// Voxels along each axis a part made of internal voxels may span: the build volume in
+/// voxels less kBoundaryMarginVoxels (room for the boundary voxels attached later); all 0
+/// when there is no build volume. InvalidArgument when the volume holds too few voxels.
+constexpr int kBoundaryMarginVoxels = 2;
+Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size);
 /// Peak resident set size of this process so far, KiB (0 where unknown).
 int64_t peak_rss_kib();
 

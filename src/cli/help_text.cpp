@@ -9,6 +9,7 @@ const char* help_text() {
 SYNOPSIS
     interlock INPUT [options]
     interlock --check INPUT [--json] [options]
+    interlock verify DIR [--json]
 
 DESCRIPTION
     interlock takes a closed triangle mesh that is too large for a 3D printer and splits it
@@ -24,6 +25,14 @@ DESCRIPTION
     Input formats, by extension: .stl (binary or ASCII), .obj, .off, .ply (ASCII or binary),
     .gltf and .glb (every mesh node, node transforms applied, triangle primitives only).
     STL and glTF vertices are welded by exact position.
+
+    interlock verify DIR reads DIR/assembly.json (the voxel layout of an output folder),
+    checks that every part file it names is there, and runs the exact interlocking
+    verifier on it: every part one face-connected piece within the build volume, straight
+    removal in the recorded order, part 1 the only key, and for group size 3 every
+    intermediate assembly locked by its first part. Exit status 0 when verified, 2 when the
+    folder cannot be read, 3 when the layout fails (each failure on stderr, with the parts
+    and direction involved).
 
 OPTIONS
     INPUT
@@ -85,11 +94,32 @@ OPTIONS
         A voxel face whose contact area is in (0, F] is tiny: such a voxel is not internal.
         Default: 0.05 (the paper's bound of a weak connection).
 
+  Interlocking parts (paper section 5, after Song, Fu, Cohen-Or 2012)
+    --parts N
+        Number of parts. 2 to 1000. Default: 6. The parts are made from the internal voxels
+        and numbered in disassembly order: part 1 (the key) comes out first, then part 2,
+        and so on; each leaves in one straight move along its own direction.
+
+    --group-size K
+        Size of the local interlocking group checked while each part is made. 3 (default)
+        gives recursive interlocking: after removing parts 1..k-1, the rest is still locked
+        with part k as its only key. K > 3 allows more shapes (general interlocking): the
+        whole assembly is still locked by part 1 alone, but later steps may have several
+        movable parts. Every layout is checked by the exact verifier before it is used.
+
+    --build-volume XxYxZ
+        The printer's build volume in mm, e.g. 250x210x220. Every part must fit it in some
+        axis-aligned orientation. The parts made from internal voxels keep two voxels per
+        axis free for the boundary voxels attached around them. Default: no limit.
+
+    --time-limit S
+        Seconds the part search may take before it gives up (exit status 3). Default: 20.
+
     --dump-dir DIR
         Write files a person can open: voxels_before.ply and voxels.ply (one coloured cube
         per voxel: full green, internal light green, boundary orange, tiny blue,
         disconnected red), deformed_model.ply, and saliency.ply (the input coloured by mesh
-        saliency, blue low to red high).
+        saliency, blue low to red high), and parts.ply (one colour per part).
 
     -q, --quiet
         Print no warnings or progress on stderr (errors are still printed).
@@ -113,7 +143,8 @@ EXIT STATUS
     5   internal error (a bug; please report it)
 
 EXAMPLES
-    interlock model.stl --resolution 11 --dump-dir dump/
+    interlock model.stl --resolution 11 --parts 8 --dump-dir dump/
+    interlock bunny.obj --resolution 12 --parts 12 --build-volume 180x180x180
     interlock --check model.stl
     interlock --check --json --unit in part.obj
 )";

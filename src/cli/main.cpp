@@ -1,9 +1,11 @@
 // main.cpp — parse, run, print, map errors to exit codes. No algorithm lives here.
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "cli/parse_args.h"
 #include "cli/print_report.h"
+#include "cli/verify_command.h"
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_report_json.h"
 #include "interlock/pipeline.h"
@@ -12,6 +14,25 @@ namespace {
 
 int run(int argc, char** argv) {
   using namespace interlock;
+  // `interlock verify DIR [--json]`: the verifier on an output folder.
+  if (argc >= 2 && std::string(argv[1]) == "verify") {
+    std::string dir;
+    bool json = false;
+    for (int i = 2; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--json") json = true;
+      else if (dir.empty() && a.rfind("-", 0) != 0) dir = a;
+      else {
+        std::cerr << "error: usage: interlock verify DIR [--json] (unexpected '" << a << "')\n";
+        return 1;
+      }
+    }
+    if (dir.empty()) {
+      std::cerr << "error: usage: interlock verify DIR [--json]\n";
+      return 1;
+    }
+    return cli::run_verify(dir, json, std::cout, std::cerr);
+  }
   auto parsed = cli::parse_args(argc, argv);
   if (!parsed) {
     std::cerr << "error: " << parsed.error().message << "\n";

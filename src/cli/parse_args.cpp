@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace interlock::cli {
 namespace {
@@ -13,6 +14,7 @@ struct Parser {
   std::string unit = "mm";
   bool no_repair = false;
   bool no_deform = false;
+  std::string build_volume;
 
   Parser() {
     app.set_help_flag();  // our own --help text, see help_text.cpp
@@ -35,12 +37,34 @@ struct Parser {
     app.add_option("--internal-min-volume", p.classify.internal_min_volume);
     app.add_option("--tiny-contact", p.classify.tiny_contact);
     app.add_flag("--no-deform", no_deform);
+    app.add_option("--parts", p.extraction.parts);
+    app.add_option("--group-size", p.extraction.group_size);
+    app.add_option("--build-volume", build_volume);
+    app.add_option("--time-limit", p.extraction.time_limit_s);
     app.add_option("--dump-dir", p.dump_dir);
     app.add_option("input", p.input);
   }
 };
 
 }  // namespace
+
+std::optional<std::array<double, 3>> parse_build_volume(const std::string& text) {
+  std::array<double, 3> v{};
+  size_t pos = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (a > 0) {
+      if (pos >= text.size() || (text[pos] != 'x' && text[pos] != 'X')) return std::nullopt;
+      ++pos;
+    }
+    const char* begin = text.c_str() + pos;
+    char* end = nullptr;
+    v[size_t(a)] = std::strtod(begin, &end);
+    if (end == begin || !std::isfinite(v[size_t(a)]) || v[size_t(a)] <= 0) return std::nullopt;
+    pos += size_t(end - begin);
+  }
+  if (pos != text.size()) return std::nullopt;
+  return v;
+}
 
 std::vector<std::string> long_option_names() {
   Parser p;
@@ -79,6 +103,15 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   if (!fraction(po.grid.sample.tiny_volume)) return bad("--tiny-volume must be between 0 and 1");
   if (!fraction(po.classify.internal_min_volume)) return bad("--internal-min-volume must be between 0 and 1");
   if (!fraction(po.classify.tiny_contact)) return bad("--tiny-contact must be between 0 and 1");
+  if (po.extraction.parts < 2 || po.extraction.parts > 1000) return bad("--parts must be between 2 and 1000");
+  if (po.extraction.group_size < 3 || po.extraction.group_size > 16) return bad("--group-size must be between 3 and 16");
+  if (!std::isfinite(po.extraction.time_limit_s) || po.extraction.time_limit_s <= 0)
+    return bad("--time-limit must be a positive number of seconds");
+  if (!p.build_volume.empty()) {
+    auto v = parse_build_volume(p.build_volume);
+    if (!v) return bad("--build-volume must be XxYxZ in mm, e.g. 250x210x220 (got '" + p.build_volume + "')");
+    po.build_volume_mm = *v;
+  }
   if (po.input.empty()) return bad("no input file given (see --help)");
   return opts;
 }

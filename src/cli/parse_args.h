@@ -1,6 +1,8 @@
 // parse_args.h — command line to options; the only place that knows the flag spellings.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,9 @@ struct CliOptions {
 
 /// Parses argv; unknown options and bad values are ErrorCode::InvalidArgument.
 Result<CliOptions> parse_args(int argc, const char* const* argv);
+
+/// "250x210x220" (mm, positive) or nothing.
+std::optional<std::array<double, 3>> parse_build_volume(const std::string& text);
 
 /// The man-page style text printed by --help.
 const char* help_text();

@@ -59,6 +59,19 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
       << " weak, " << r.shape_edges[0] << " none\n";
   out << "saliency     eps " << fixed(r.saliency.epsilon_mm, 4) << " mm on " << r.saliency.evaluated_vertices
       << " vertices; " << r.saliency_edges << " boundary voxel pairs, " << r.strong_saliency_edges << " strongly salient\n";
+  if (r.has_parts) {
+    const PartLayout& layout = r.parts.layout;
+    std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
+    for (PartId l : layout.labels) ++size[size_t(l)];
+    out << "parts        " << layout.part_count << " interlocking parts (" << (r.verification.ok ? "verified" : "NOT verified")
+        << "), largest/smallest " << fixed(r.parts.size_ratio) << "\n";
+    out << "disassembly ";
+    for (int k = 1; k <= layout.part_count; ++k) {
+      const int dir = layout.directions[size_t(k - 1)];
+      out << " " << k << (dir >= 0 ? direction_name(dir) : "") << " (" << size[size_t(k)] << ")";
+    }
+    out << "\n";
+  }
   out << "time        ";
   double total = 0;
   for (const StageTime& t : r.timings) {

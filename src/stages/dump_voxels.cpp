@@ -20,37 +20,29 @@ Error cannot_write(const std::string& path) {
 
 }  // namespace
 
-Status dump_voxels(const std::string& path, const VoxelGrid& grid, const VoxelClasses* classes) {
-  using Rgb = std::array<int, 3>;
-  struct Cube {
-    Vec3 lo, hi;
-    Rgb rgb;
-  };
-  std::vector<Cube> cubes;
-  const GridSpec& spec = grid.spec;
+namespace {
+
+using Rgb = std::array<int, 3>;
+struct Cube {
+  Vec3 lo, hi;
+  Rgb rgb;
+};
+
+/// A cube for cell (x, y, z), shrunk to 90% so neighbours stay apart.
+Cube cell_cube(const GridSpec& spec, int x, int y, int z, Rgb rgb) {
   const double h = spec.voxel_size, inset = 0.05 * h;
-  for (int z = 0; z < spec.dims[2]; ++z)
-    for (int y = 0; y < spec.dims[1]; ++y)
-      for (int x = 0; x < spec.dims[0]; ++x) {
-        const CellIndex c = spec.cell_index(x, y, z);
-        const VoxelShape& v = grid.cells[size_t(c)];
-        if (v.type == VoxelType::Empty) continue;
-        Rgb rgb{240, 150, 40};  // boundary / partial
-        if (v.disconnected()) rgb = {220, 40, 40};
-        else if (v.tiny) rgb = {40, 90, 220};
-        else if (v.type == VoxelType::Full) rgb = {46, 160, 67};
-        else if (classes && classes->roles[size_t(c)] == CellRole::Internal) rgb = {150, 215, 120};
-        const Vec3 lo = spec.cell_min(x, y, z);
-        cubes.push_back({lo + Vec3{inset, inset, inset}, lo + Vec3{h - inset, h - inset, h - inset}, rgb});
-      }
+  const Vec3 lo = spec.cell_min(x, y, z);
+  return {lo + Vec3{inset, inset, inset}, lo + Vec3{h - inset, h - inset, h - inset}, rgb};
+}
+
+Status write_cubes(const std::string& path, const char* comment, const std::vector<Cube>& cubes) {
   File f(std::fopen(path.c_str(), "w"));
   if (!f) return cannot_write(path);
   std::fprintf(f.get(),
-               "ply\nformat ascii 1.0\ncomment interlock voxel classification: full green, internal "
-               "light green, boundary orange, tiny blue, disconnected red\nelement vertex %zu\nproperty float x\n"
+               "ply\nformat ascii 1.0\ncomment %s\nelement vertex %zu\nproperty float x\n"
                "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
                "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
-               cubes.size() * 8, cubes.size() * 12);
+               comment, cubes.size() * 8, cubes.size() * 12);
   for (const Cube& c : cubes)
     for (int i = 0; i < 8; ++i)
       std::fprintf(f.get(), "%.6g %.6g %.6g %d %d %d\n", (i & 1) ? c.hi.x : c.lo.x, (i & 2) ? c.hi.y : c.lo.y,
@@ -64,6 +56,44 @@ Status dump_voxels(const std::string& path, const VoxelGrid& grid, const VoxelCl
     }
   if (std::ferror(f.get())) return cannot_write(path);
   return Ok{};
+}
+
+}  // namespace
+
+Status dump_voxels(const std::string& path, const VoxelGrid& grid, const VoxelClasses* classes) {
+  std::vector<Cube> cubes;
+  const GridSpec& spec = grid.spec;
+  for (int z = 0; z < spec.dims[2]; ++z)
+    for (int y = 0; y < spec.dims[1]; ++y)
+      for (int x = 0; x < spec.dims[0]; ++x) {
+        const CellIndex c = spec.cell_index(x, y, z);
+        const VoxelShape& v = grid.cells[size_t(c)];
+        if (v.type == VoxelType::Empty) continue;
+        Rgb rgb{240, 150, 40};  // boundary / partial
+        if (v.disconnected()) rgb = {220, 40, 40};
+        else if (v.tiny) rgb = {40, 90, 220};
+        else if (v.type == VoxelType::Full) rgb = {46, 160, 67};
+        else if (classes && classes->roles[size_t(c)] == CellRole::Internal) rgb = {150, 215, 120};
+        cubes.push_back(cell_cube(spec, x, y, z, rgb));
+      }
+  return write_cubes(path,
+                     "interlock voxel classification: full green, internal light green, boundary orange, tiny blue, "
+                     "disconnected red",
+                     cubes);
+}
+
+Status dump_parts(const std::string& path, const GridSpec& spec, const PartLayout& layout) {
+  // A qualitative palette (Tableau 10), repeated for more parts.
+  static const Rgb kPalette[] = {{78, 121, 167}, {242, 142, 43}, {225, 87, 89},  {118, 183, 178}, {89, 161, 79},
+                                 {237, 201, 72}, {176, 122, 161}, {255, 157, 167}, {156, 117, 95}, {186, 176, 172}};
+  std::vector<Cube> cubes;
+  for (int z = 0; z < spec.dims[2]; ++z)
+    for (int y = 0; y < spec.dims[1]; ++y)
+      for (int x = 0; x < spec.dims[0]; ++x) {
+        const PartId l = layout.labels[size_t(spec.cell_index(x, y, z))];
+        if (l > 0) cubes.push_back(cell_cube(spec, x, y, z, kPalette[size_t(l - 1) % std::size(kPalette)]));
+      }
+  return write_cubes(path, "interlock parts: one colour per part, in disassembly order", cubes);
 }
 
 Status dump_saliency(const std::string& path, const TriMesh& mesh, const std::vector<float>& saliency) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "interlock/extract_parts.h"
@@ -15,12 +16,41 @@ namespace interlock::detail {
 
 constexpr int kPairsSearched = 50;  // N_b1: nearest blocker/blockee pairs (P12)
 constexpr int kPairsKept = 10;      // N_b2: kept by lowest blockee accessibility (P12)
-constexpr int kSeedCandidates = 20; // candidate seeds per piece (P12 keeps 10)
 constexpr int kKeyTries = 40;
 
 struct Piece {
   std::vector<CellIndex> cells;
   int dir = -1;
+};
+
+/// A piece that passed every test of its step, with its ranking score (lower is better).
+struct Candidate {
+  Piece piece;
+  double score = 0;
+};
+
+/// Search knobs (internal; tuned on the Table 1 volumes, see README "Extraction").
+struct SearchKnobs {
+  int key_candidates = 6;   // valid keys collected per attempt
+  int branch = 3;           // candidates tried per level before backtracking further
+  int variants = 2;         // random growths per seed
+  int seeds = 40;           // seeds examined per piece
+  // A piece has at least this fraction of its target size; balance_parts() evens the sizes
+  // afterwards. Small pieces need the slack (a hook is a whole voxel); large ones do not,
+  // and there the ranking would otherwise favour small pieces (less new surface).
+  double min_fill_small = 0.3;  // targets up to small_target voxels
+  double min_fill_large = 0.7;
+  int64_t small_target = 60;
+  double min_fill_last = 0.5;   // small targets: the last piece carved (before the base)
+  double min_fill(int64_t target, bool last_cut) const {
+    if (target > small_target) return min_fill_large;
+    return last_cut ? min_fill_last : min_fill_small;
+  }
+  double noise = 1.0;       // random share of the ranking score
+  int64_t node_budget = 0;  // pieces placed per attempt before a restart (0: 30 n)
+  double size_weight = 0.5; // score per voxel away from the target size
+  bool grow_to_max = true;  // grow to the largest allowed size, testing every size on the way
+  double thin_weight = 10;  // score per thin remainder cell next to the piece
 };
 
 class Extractor {
@@ -31,8 +61,11 @@ class Extractor {
     stamp_.assign(size_t(cells_), 0);
   }
 
-  /// One full attempt: all n pieces, or false.
+  /// One full attempt: a depth-first search over ranked candidates for each piece; all n
+  /// pieces, or false.
   bool attempt(std::vector<Piece>& pieces);
+
+  SearchKnobs knobs;
 
   bool timed_out() const { return watch_.seconds() > o_.time_limit_s; }
 
@@ -102,9 +135,14 @@ class Extractor {
     return int64_t(queue.size());
   }
 
+  /// The face neighbours of c in the remainder and not `removed`, into out; their count.
+  int remaining_neighbours(CellIndex c, const std::vector<uint8_t>& removed, CellIndex out[6]) const;
   /// Whether removing `c` (already marked in `removed`) keeps its remaining face neighbours
   /// joined inside its 3x3x3 block: 1 yes (then the remainder stays connected), -1 unknown.
   int locally_connected_without(CellIndex c, const std::vector<uint8_t>& removed);
+  /// Whether c's remaining face neighbours are joined through remainder cells not in
+  /// `removed` (c itself is removed).
+  bool neighbours_joined(CellIndex c, const std::vector<uint8_t>& removed);
   /// Marks `cells` in `in_set` if the remainder minus `in_set` stays connected (it must be
   /// connected before); otherwise leaves `in_set` unchanged and returns false.
   bool removal_keeps_remainder_connected(const std::vector<CellIndex>& cells, std::vector<uint8_t>& in_set);
@@ -123,22 +161,28 @@ class Extractor {
                    int q, int d, int64_t max_size);
 
   /// Accessibility-weighted random growth towards `target` cells (P12 step K5).
+  /// `on_growth` (if set) is called after every step that keeps the piece connected.
   void expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_piece, const std::vector<uint8_t>& forbid,
-              int d, int64_t target, int64_t max_size);
+              int d, int64_t target, int64_t max_size, const std::function<void()>& on_growth = {});
 
   /// Exact local test C_j^K on the group {previous K-2 pieces, the candidate, the rest}:
   /// in every direction the rest is reachable from the candidate in the group's blocking
   /// graph (ALGORITHM.md §1.6), and the candidate leaves along d.
-  bool local_test(const std::vector<Piece>& pieces, const std::vector<uint8_t>& in_piece) const;
+  bool local_test(const std::vector<Piece>& pieces, const std::vector<CellIndex>& piece,
+                  const std::vector<uint8_t>& in_piece) const;
 
   /// Whether the piece is one face-connected set.
   bool piece_connected(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece);
 
+  /// Ranking score of a finished candidate: how much the remainder's surface grows when the
+  /// piece leaves it (a compact remainder keeps room to block the later pieces), plus noise.
+  double score(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece);
+
   // --- the key (P12 K1..K6) ----------------------------------------------------------------
-  bool extract_key(int64_t target, Piece& out);
+  void key_candidates(int64_t target, std::vector<Candidate>& out);
 
   // --- the next pieces (P12 S1..S5) --------------------------------------------------------
-  bool extract_next(const std::vector<Piece>& pieces, int64_t target, Piece& out);
+  void next_candidates(const std::vector<Piece>& pieces, int64_t target, std::vector<Candidate>& out);
 
   std::array<int, 3> dims_;
   const std::vector<uint8_t>& domain_;
@@ -150,6 +194,9 @@ class Extractor {
   std::vector<uint32_t> stamp_;
   uint32_t stamp_value_ = 0;
   std::vector<CellIndex> parent_;
+  std::vector<int32_t> slot_;
+  std::vector<int8_t> owner_;
+  std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights  // neighbours_joined(): which search reached a cell  // expand(): frontier slot of a cell, -1 when none
   Stopwatch watch_;
 };
 

@@ -39,15 +39,20 @@ bool Extractor::box_fits(const std::vector<CellIndex>& set) const {
   return e[0] <= w[0] && e[1] <= w[1] && e[2] <= w[2];
 }
 
+int Extractor::remaining_neighbours(CellIndex c, const std::vector<uint8_t>& removed, CellIndex out[6]) const {
+  int count = 0;
+  for (int d = 0; d < 6; ++d) {
+    const CellIndex q = step(c, d);
+    if (in_r(q) && !removed[size_t(q)]) out[count++] = q;
+  }
+  return count;
+}
+
 int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>& removed) {
   // The cell's remaining face neighbours must be joined to each other through remainder
   // cells that are not removed. Checked inside the 3x3x3 block around the cell only.
   CellIndex targets[6];
-  int count = 0;
-  for (int d = 0; d < 6; ++d) {
-    const CellIndex q = step(c, d);
-    if (in_r(q) && !removed[size_t(q)]) targets[count++] = q;
-  }
+  const int count = remaining_neighbours(c, removed, targets);
   if (count <= 1) return 1;
   // Constant-time first: are the neighbours joined inside the 3x3x3 block?
   {
@@ -84,20 +89,78 @@ int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>
     }
     if (all) return 1;
   }
-  return -1;  // joined, if at all, outside the block: the caller asks a full BFS
+  return -1;  // joined, if at all, outside the block: the caller asks neighbours_joined()
+}
+
+bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& removed) {
+  // Lockstep BFS from each remaining neighbour of c through remainder cells that are not
+  // removed; regions that meet are merged. Joined once one region remains; cut as soon
+  // as a region runs out of cells alone (it is then a closed component). The cost is that
+  // of the smallest region or of the detour, not of the whole remainder.
+  CellIndex start[6];
+  const int k = remaining_neighbours(c, removed, start);
+  if (k <= 1) return true;
+  int parent[6];
+  for (int i = 0; i < k; ++i) parent[i] = i;
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  int groups = k;
+  owner_.resize(size_t(cells_));
+  const uint32_t st = next_stamp();
+  std::vector<CellIndex> queue[6];
+  size_t head[6] = {};
+  for (int i = 0; i < k; ++i) {
+    queue[i].push_back(start[i]);
+    if (stamp_[size_t(start[i])] == st) {  // two neighbours cannot coincide; kept for safety
+      const int a = find(i), b = find(owner_[size_t(start[i])]);
+      if (a != b) parent[a] = b, --groups;
+    }
+    stamp_[size_t(start[i])] = st;
+    owner_[size_t(start[i])] = int8_t(i);
+  }
+  while (groups > 1) {
+    for (int i = 0; i < k && groups > 1; ++i) {
+      if (head[i] >= queue[i].size()) {
+        // Region i is exhausted: if its group has no other live region, it is closed.
+        bool live = false;
+        for (int j = 0; j < k && !live; ++j) live = j != i && find(j) == find(i) && head[j] < queue[j].size();
+        if (!live) return false;
+        continue;
+      }
+      const CellIndex x = queue[i][head[i]++];
+      for (int d = 0; d < 6; ++d) {
+        const CellIndex q = step(x, d);
+        if (!in_r(q) || removed[size_t(q)] || q == c) continue;
+        if (stamp_[size_t(q)] == st) {
+          const int a = find(i), b = find(owner_[size_t(q)]);
+          if (a != b) {
+            parent[a] = b;
+            --groups;
+          }
+          continue;
+        }
+        stamp_[size_t(q)] = st;
+        owner_[size_t(q)] = int8_t(i);
+        queue[i].push_back(q);
+      }
+    }
+  }
+  return true;
 }
 
 bool Extractor::removal_keeps_remainder_connected(const std::vector<CellIndex>& cells, std::vector<uint8_t>& in_set) {
-  // Remove the cells one by one; while each one's neighbours stay locally joined, the
-  // remainder stays connected (the remainder is connected before). Otherwise ask a BFS.
-  int local = 1;  // 1 connected, 0 cut, -1 unknown
-  for (CellIndex c : cells) {
+  // Remove the cells one by one; each removal keeps the remainder connected when the
+  // cell's remaining neighbours stay joined (the remainder is connected before).
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const CellIndex c = cells[i];
     in_set[size_t(c)] = 1;
-    if (local == 1) local = locally_connected_without(c, in_set);
+    if (locally_connected_without(c, in_set) == 1 || neighbours_joined(c, in_set)) continue;
+    for (size_t j = 0; j <= i; ++j) in_set[size_t(cells[j])] = 0;
+    return false;
   }
-  if (local == 1 || (local < 0 && remainder_connected(in_set))) return true;
-  for (CellIndex c : cells) in_set[size_t(c)] = 0;
-  return false;
+  return true;
 }
 
 bool Extractor::remainder_connected(const std::vector<uint8_t>& in_set) {
@@ -214,64 +277,168 @@ bool Extractor::block_along(std::vector<CellIndex>& piece, std::vector<uint8_t>&
 }
 
 void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_piece, const std::vector<uint8_t>& forbid,
-              int d, int64_t target, int64_t max_size) {
-  std::vector<CellIndex> candidates, s_cells, best_s;
-  std::vector<double> weights;
-  std::vector<std::vector<CellIndex>> sets;
-  while (int64_t(piece.size()) < target) {
-    const uint32_t st = next_stamp();
-    candidates.clear();
-    for (CellIndex c : piece)
-      for (int e = 0; e < 6; ++e) {
-        const CellIndex u = step(c, e);
-        if (!in_r(u) || in_piece[size_t(u)] || forbid[size_t(u)] || stamp_[size_t(u)] == st) continue;
-        stamp_[size_t(u)] = st;
-        candidates.push_back(u);
+              int d, int64_t target, int64_t max_size, const std::function<void()>& on_growth) {
+  // The frontier is kept incrementally: a cell u next to the piece, the set S(u) = u and the
+  // remainder cells on its +d ray that would come with it, and its weight. Adding cells
+  // only changes S for cells below them along d, so only those are recomputed. Sizes and
+  // boxes only grow, so a set that breaks a limit stays out for the rest of the growth.
+  struct Entry {
+    CellIndex u;
+    std::vector<CellIndex> fresh;
+    double w = 0;
+    bool dirty = true;
+  };
+  std::vector<Entry> front;
+  std::vector<int32_t> dirty, retry;  // retry: rejected for reasons the growth can undo
+  slot_.resize(size_t(cells_), -1);
+  // Weights in a Fenwick tree over frontier slots: sampling and updates in O(log F).
+  tree_.assign(size_t(cells_) + 1, 0.0);
+  auto tree_add = [&](size_t i, double v) {
+    for (++i; i < tree_.size(); i += i & (~i + 1)) tree_[i] += v;
+  };
+  auto tree_find = [&](double pick) {  // smallest slot whose prefix sum exceeds pick
+    size_t pos = 0, mask = 1;
+    while (mask * 2 < tree_.size()) mask *= 2;
+    for (; mask; mask /= 2)
+      if (pos + mask < tree_.size() && tree_[pos + mask] <= pick) {
+        pos += mask;
+        pick -= tree_[pos];
       }
-    weights.clear();
-    sets.clear();
-    for (CellIndex u : candidates) {
-      std::vector<CellIndex> s{u};
-      ray(u, d, s);
-      bool ok = int64_t(piece.size()) + int64_t(s.size()) <= max_size;
-      double sum = 0;
-      std::vector<CellIndex> fresh;
-      for (CellIndex c : s) {
-        if (in_piece[size_t(c)]) continue;
-        if (forbid[size_t(c)]) ok = false;
-        fresh.push_back(c);
-        sum += acc_[size_t(c)];
-      }
-      if (!ok || fresh.empty()) continue;
-      if (o_.build_volume[0] > 0) {
-        std::vector<CellIndex> all(piece);
-        all.insert(all.end(), fresh.begin(), fresh.end());
-        if (!box_fits(all)) continue;
-      }
-      weights.push_back(std::pow(sum + 1e-6, -o_.beta));
-      sets.push_back(std::move(fresh));
-    }
-    // Sample by weight; a choice that would cut the remainder in two is dropped and the
-    // draw repeated (the remainder must stay one piece for the next pieces).
-    bool added = false;
-    while (!added) {
-      const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
-      if (!(total > 0)) return;
-      double pick = rng_.uniform() * total;
-      size_t k = 0;
-      while (k + 1 < weights.size() && pick >= weights[k]) pick -= weights[k++];
-      if (removal_keeps_remainder_connected(sets[k], in_piece)) {
-        for (CellIndex c : sets[k]) piece.push_back(c);
-        added = true;
-      } else {
-        for (CellIndex c : sets[k]) in_piece[size_t(c)] = 0;
-        weights[k] = 0;
+    return std::min(pos, front.size() - 1);
+  };
+  auto set_w = [&](Entry& en, double v) {
+    tree_add(size_t(slot_[size_t(en.u)]), v - en.w);
+    en.w = v;
+  };
+  auto add_front = [&](CellIndex u) {
+    if (!in_r(u) || in_piece[size_t(u)] || forbid[size_t(u)] || slot_[size_t(u)] >= 0) return;
+    slot_[size_t(u)] = int32_t(front.size());
+    dirty.push_back(int32_t(front.size()));
+    front.push_back({u, {}, 0, true});
+  };
+  auto dirty_below = [&](CellIndex x) {
+    for (CellIndex q = step(x, d ^ 1); q >= 0; q = step(q, d ^ 1)) {
+      const int32_t sl = slot_[size_t(q)];
+      if (sl >= 0 && !front[size_t(sl)].dirty) {
+        front[size_t(sl)].dirty = true;
+        dirty.push_back(sl);
       }
     }
+  };
+  for (CellIndex c : piece)
+    for (int e = 0; e < 6; ++e) add_front(step(c, e));
+  int lo[3], hi[3];
+  auto coord = [&](CellIndex c, int a) { return a == 0 ? c % dims_[0] : a == 1 ? (c / dims_[0]) % dims_[1] : c / (dims_[0] * dims_[1]); };
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = dims_[size_t(a)];
+    hi[a] = -1;
   }
+  for (CellIndex c : piece)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], coord(c, a));
+      hi[a] = std::max(hi[a], coord(c, a));
+    }
+  std::array<int, 3> w = o_.build_volume;
+  std::sort(w.begin(), w.end());
+  auto fits = [&](const std::vector<CellIndex>& add) {
+    if (o_.build_volume[0] <= 0) return true;
+    int l[3] = {lo[0], lo[1], lo[2]}, h[3] = {hi[0], hi[1], hi[2]};
+    for (CellIndex c : add)
+      for (int a = 0; a < 3; ++a) {
+        l[a] = std::min(l[a], coord(c, a));
+        h[a] = std::max(h[a], coord(c, a));
+      }
+    std::array<int, 3> e = {h[0] - l[0] + 1, h[1] - l[1] + 1, h[2] - l[2] + 1};
+    std::sort(e.begin(), e.end());
+    return e[0] <= w[0] && e[1] <= w[1] && e[2] <= w[2];
+  };
+  auto refresh = [&](Entry& en) {
+    en.dirty = false;
+    en.fresh.clear();
+    set_w(en, 0);
+    if (in_piece[size_t(en.u)]) return;
+    std::vector<CellIndex> s{en.u};
+    ray(en.u, d, s);
+    double sum = 0;
+    for (CellIndex c : s) {
+      if (in_piece[size_t(c)]) continue;
+      if (forbid[size_t(c)]) return;
+      en.fresh.push_back(c);
+      sum += acc_[size_t(c)];
+    }
+    // The set joins the piece as one: a ray cell after a gap needs a piece neighbour.
+    for (size_t i = 1; i < en.fresh.size(); ++i) {
+      if (step(en.fresh[i - 1], d) == en.fresh[i]) continue;
+      bool touches = false;
+      for (int e = 0; e < 6 && !touches; ++e) {
+        const CellIndex q = step(en.fresh[i], e);
+        touches = q >= 0 && in_piece[size_t(q)];
+      }
+      if (!touches) {
+        retry.push_back(slot_[size_t(en.u)]);
+        return;
+      }
+    }
+    set_w(en, std::pow(sum + 1e-6, -o_.beta));
+  };
+  while (int64_t(piece.size()) < target) {
+    for (int32_t sl : dirty)
+      if (front[size_t(sl)].dirty) refresh(front[size_t(sl)]);
+    dirty.clear();
+    // Sample by weight; a set that breaks a limit or would cut the remainder in two is
+    // dropped and the draw repeated (the remainder must stay one piece).
+    bool added = false;
+    for (int misses = 0; !added && misses < 4;) {
+      double total = 0;
+      for (size_t i = front.size(); i > 0; i -= i & (~i + 1)) total += tree_[i];
+      if (!(total > 1e-300)) break;
+      Entry& en = front[tree_find(rng_.uniform() * total)];
+      if (en.w == 0) {  // rounding at the end of the tree
+        ++misses;
+        continue;
+      }
+      if (int64_t(piece.size() + en.fresh.size()) > max_size || !fits(en.fresh)) {
+        set_w(en, 0);  // sizes and boxes only grow: out for good
+        continue;
+      }
+      if (!removal_keeps_remainder_connected(en.fresh, in_piece)) {
+        set_w(en, 0);
+        retry.push_back(slot_[size_t(en.u)]);
+        continue;
+      }
+      const std::vector<CellIndex> add = en.fresh;
+      for (CellIndex c : add) {
+        piece.push_back(c);
+        for (int a = 0; a < 3; ++a) {
+          lo[a] = std::min(lo[a], coord(c, a));
+          hi[a] = std::max(hi[a], coord(c, a));
+        }
+        const int32_t sl = slot_[size_t(c)];
+        if (sl >= 0) {
+          set_w(front[size_t(sl)], 0);
+          front[size_t(sl)].dirty = false;
+        }
+      }
+      for (CellIndex c : add) {
+        dirty_below(c);
+        for (int e = 0; e < 6; ++e) add_front(step(c, e));
+      }
+      for (int32_t sl : retry)
+        if (!front[size_t(sl)].dirty) {
+          front[size_t(sl)].dirty = true;
+          dirty.push_back(sl);
+        }
+      retry.clear();
+      added = true;
+      if (on_growth) on_growth();
+    }
+    if (!added) break;
+  }
+  for (const Entry& en : front) slot_[size_t(en.u)] = -1;
 }
 
-bool Extractor::local_test(const std::vector<Piece>& pieces, const std::vector<uint8_t>& in_piece) const {
+bool Extractor::local_test(const std::vector<Piece>& pieces, const std::vector<CellIndex>& piece,
+                           const std::vector<uint8_t>& in_piece) const {
   const int j = int(pieces.size()) + 1;
   const int first = std::max(1, j - o_.group_size + 2);
   const int nodes = j - first + 2;  // previous group pieces, the candidate, the rest
@@ -283,16 +450,21 @@ bool Extractor::local_test(const std::vector<Piece>& pieces, const std::vector<u
     if (l >= first && l < j) return l - first;
     return -1;
   };
-  // adj[dir][a][b]: moving a along dir hits b.
+  // adj[dir][a][b]: moving a along dir hits b. Every edge has an end in a group piece or
+  // the candidate (the rest is one node), so only their cells are visited.
   std::vector<uint8_t> adj(size_t(6 * nodes * nodes), 0);
-  for (int64_t c = 0; c < cells_; ++c) {
-    const int a = node_of(CellIndex(c));
-    if (a < 0) continue;
+  auto visit = [&](CellIndex c) {
+    const int a = node_of(c);
     for (int dir = 0; dir < 6; ++dir) {
-      const int b = node_of(step(CellIndex(c), dir));
-      if (b >= 0 && b != a) adj[size_t((dir * nodes + a) * nodes + b)] = 1;
+      const int b = node_of(step(c, dir));
+      if (b < 0 || b == a) continue;
+      adj[size_t((dir * nodes + a) * nodes + b)] = 1;
+      adj[size_t(((dir ^ 1) * nodes + b) * nodes + a)] = 1;
     }
-  }
+  };
+  for (CellIndex c : piece) visit(c);
+  for (int l = first; l < j; ++l)
+    for (CellIndex c : pieces[size_t(l - 1)].cells) visit(c);
   // Every direction, the exit d included: along d the previous piece still blocks.
   for (int dir = 0; dir < 6; ++dir) {
     std::vector<uint8_t> seen(size_t(nodes), 0);

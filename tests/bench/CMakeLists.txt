@@ -10,3 +10,8 @@ add_executable(interlock_bench voxelize_bench.cpp interlock_bench.cpp)
 target_link_libraries(interlock_bench PRIVATE interlock_core benchmark::benchmark)
 target_compile_definitions(interlock_bench PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 interlock_target_flags(interlock_bench)
+
+add_executable(interlock_extract_sweep extract_sweep.cpp)
+target_link_libraries(interlock_extract_sweep PRIVATE interlock_core)
+target_compile_definitions(interlock_extract_sweep PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+interlock_target_flags(interlock_extract_sweep)

@@ -53,6 +53,7 @@ void BM_ExtractModel(benchmark::State& state, const bench::PaperModel* m, int pa
   PipelineOptions p;
   p.input = dir + "/" + m->file;
   p.grid.resolution = m->resolution;
+  p.stop_before_extraction = true;
   auto run = run_pipeline(p);
   if (!run) {
     state.SkipWithError(run.error().message.c_str());

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     PipelineOptions o;
     o.input = dir + "/" + m.file;
     o.grid.resolution = m.resolution;
+    o.stop_before_extraction = true;
     o.grid.seed = seed;
     auto r = run_pipeline(o);
     if (!r) {

@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "cli/parse_args.h"
+#include "interlock/assembly_file.h"
+#include "interlock/extract_parts.h"
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -77,12 +79,21 @@ TEST(Cli, RunReportsVoxelizationAsJsonAndDumpsFiles) {
   test::TempDir d;
   test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
   const std::string dump = d.file("dump");
-  test::CommandResult r = run_interlock({d.file("t.stl"), "--resolution", "10", "--json", "--dump-dir", dump, "--seed", "3"});
+  test::CommandResult r =
+      run_interlock({d.file("t.stl"), "--resolution", "16", "--parts", "4", "--json", "--dump-dir", dump, "--seed", "3"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["format"], "interlock-report");
-  EXPECT_EQ(j["grid"]["dims"][0], 10);
-  EXPECT_EQ(j["grid"]["dims"][1], 10);
+  EXPECT_EQ(j["grid"]["dims"][0], 16);
+  EXPECT_EQ(j["grid"]["dims"][1], 16);
+  // Four verified parts made of internal voxels: their sizes add up to the internal volume.
+  EXPECT_EQ(j["parts"]["count"], 4);
+  EXPECT_EQ(j["parts"]["verified"], true);
+  int64_t in_parts = 0;
+  for (const auto& part : j["parts"]["list"]) in_parts += part["voxel_count"].get<int64_t>();
+  EXPECT_EQ(in_parts + j["parts"]["unassigned_internal_voxels"].get<int64_t>(), j["voxels"]["internal"].get<int64_t>());
+  EXPECT_TRUE(j["parts"]["list"][3]["removal_direction"].is_null());  // the last part stays
+  EXPECT_TRUE(std::filesystem::exists(dump + "/parts.ply"));
   EXPECT_EQ(j["options"]["seed"], 3);
   EXPECT_EQ(j["voxels"]["tiny"], 0);
   EXPECT_EQ(j["voxels"]["disconnected"], 0);
@@ -99,7 +110,7 @@ TEST(Cli, RunReportsVoxelizationAsJsonAndDumpsFiles) {
   EXPECT_TRUE(std::filesystem::exists(dump + "/voxels_before.ply"));
   EXPECT_TRUE(std::filesystem::exists(dump + "/deformed_model.ply"));
   // Same seed, same report (timings aside).
-  test::CommandResult again = run_interlock({d.file("t.stl"), "--resolution", "10", "--json", "--seed", "3"});
+  test::CommandResult again = run_interlock({d.file("t.stl"), "--resolution", "16", "--parts", "4", "--json", "--seed", "3"});
   auto j2 = nlohmann::json::parse(again.out);
   j2.erase("timings_s");
   j2.erase("peak_rss_kib");
@@ -113,6 +124,119 @@ TEST(Cli, VersionExitsWith0) {
   test::CommandResult r = run_interlock({"--version"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out.rfind("interlock ", 0), 0u);
+}
+
+}  // namespace
+}  // namespace interlock
+
+namespace interlock {
+namespace {
+
+TEST(Cli, PartOptionsAreChecked) {
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--parts", "1"}, {"--group-size", "2"}, {"--build-volume", "100x100"},
+        {"--build-volume", "100x-1x100"}, {"--time-limit", "0"}}) {
+    std::vector<std::string> args{d.file("t.stl")};
+    args.insert(args.end(), bad.begin(), bad.end());
+    test::CommandResult r = run_interlock(args);
+    EXPECT_EQ(r.exit_code, 1) << bad[0] << " " << bad[1];
+    EXPECT_NE(r.err.find(bad[0]), std::string::npos) << r.err;
+  }
+}
+
+TEST(Cli, NoSolutionExitsWith3AndAHint) {
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  // A 4 mm build volume holds no voxel of a 5 mm grid.
+  test::CommandResult r = run_interlock({d.file("t.stl"), "--resolution", "24", "--build-volume", "4x4x4"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("build volume is too small"), std::string::npos) << r.err;
+  // 30 parts in a thin ring cannot all be locked: exit 3 with advice, quickly.
+  r = run_interlock({d.file("t.stl"), "--resolution", "12", "--parts", "30", "--time-limit", "1"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("fewer parts"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace interlock
+
+namespace interlock {
+namespace {
+
+// An output folder as the pipeline will write it: assembly.json and one file per part.
+AssemblyFile cube_assembly(int group) {
+  ExtractOptions o;
+  o.parts = 6;
+  o.group_size = group;
+  auto r = extract_parts({5, 5, 5}, std::vector<uint8_t>(125, 1), o);
+  EXPECT_TRUE(r);
+  AssemblyFile a;
+  a.layout = r.value().layout;
+  a.group_size = group;
+  a.voxel_size_mm = 10;
+  for (int k = 1; k <= 6; ++k) a.part_files.push_back("part_0" + std::to_string(k) + ".stl");
+  return a;
+}
+
+void write_folder(const std::string& dir, const AssemblyFile& a) {
+  std::filesystem::create_directories(dir);
+  test::write_text(dir + "/assembly.json", assembly_json(a, {0, 0, 0}));
+  for (const std::string& f : a.part_files) test::write_text(dir + "/" + f, "solid\nendsolid\n");
+}
+
+TEST(CliVerify, AVerifiedFolderPassesAndRoundTrips) {
+  test::TempDir d;
+  const AssemblyFile a = cube_assembly(3);
+  write_folder(d.file("out"), a);
+  auto back = read_assembly(d.file("out"));
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back.value().layout.labels, a.layout.labels);
+  EXPECT_EQ(back.value().layout.directions, a.layout.directions);
+  test::CommandResult r = run_interlock({"verify", d.file("out")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("verified: 6 parts"), std::string::npos) << r.out;
+  r = run_interlock({"verify", d.file("out"), "--json"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["verified"], true);
+}
+
+TEST(CliVerify, ATamperedLayoutFailsWith3) {
+  test::TempDir d;
+  AssemblyFile a = cube_assembly(3);
+  // The key leaves along its direction only: turn it around and it hits the others.
+  a.layout.directions[0] = int8_t(a.layout.directions[0] ^ 1);
+  write_folder(d.file("out"), a);
+  test::CommandResult r = run_interlock({"verify", d.file("out")});
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.err.find("disassembly"), std::string::npos) << r.err;
+  // A build volume smaller than the parts fails too.
+  a = cube_assembly(3);
+  a.build_volume_mm = {20, 20, 20};  // 2 voxels
+  write_folder(d.file("small"), a);
+  r = run_interlock({"verify", d.file("small")});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("build_volume"), std::string::npos) << r.err;
+}
+
+TEST(CliVerify, UnreadableFoldersFailWith2) {
+  test::TempDir d;
+  test::CommandResult r = run_interlock({"verify", d.file("nothing")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("assembly.json"), std::string::npos);
+  std::filesystem::create_directories(d.file("junk"));
+  test::write_text(d.file("junk/assembly.json"), "{\"format\": \"interlock-assembly\", \"version\": 1, \"grid\": 3}");
+  r = run_interlock({"verify", d.file("junk")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("junk/assembly.json"), std::string::npos) << r.err;
+  AssemblyFile a = cube_assembly(4);
+  write_folder(d.file("gone"), a);
+  std::filesystem::remove(d.file("gone/part_03.stl"));
+  r = run_interlock({"verify", d.file("gone")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("part_03.stl"), std::string::npos) << r.err;
+  EXPECT_EQ(run_interlock({"verify"}).exit_code, 1);
 }
 
 }  // namespace

@@ -26,6 +26,7 @@ TEST_P(TableModels, DeformationLeavesNoTinyOrDisconnectedVoxel) {
   PipelineOptions o;
   o.input = dir + "/models/" + GetParam().file;
   o.grid.resolution = GetParam().resolution;
+  o.stop_before_extraction = true;
   auto r = run_pipeline(o);
   ASSERT_TRUE(r) << r.error().message;
   const PipelineResult& p = r.value();

@@ -53,6 +53,16 @@ class TempDir {
   std::string path_;
 };
 
+/// How many seeds a many-seed test runs: `full`, or 2 under AddressSanitizer (every
+/// seed is already covered by the release run; the sanitizer run looks for memory bugs).
+inline int seeds_for_run(int full) {
+#if defined(__SANITIZE_ADDRESS__)
+  return full < 2 ? full : 2;
+#else
+  return full;
+#endif
+}
+
 /// ../shared/data relative to the source tree, or empty when it is not there.
 std::string shared_data_dir();
 

@@ -5,6 +5,7 @@
 
 #include "interlock/extract_parts.h"
 #include "interlock/verify_interlocking.h"
+#include "support/fixtures.h"
 
 namespace interlock {
 namespace {
@@ -12,8 +13,8 @@ namespace {
 std::vector<uint8_t> box_domain(std::array<int, 3> dims) { return std::vector<uint8_t>(size_t(dims[0]) * dims[1] * dims[2], 1); }
 
 void expect_extracts(const std::array<int, 3>& dims, const std::vector<uint8_t>& domain, int parts, int group_size,
-                     std::array<int, 3> build_volume = {0, 0, 0}) {
-  for (uint64_t seed = 1; seed <= 5; ++seed) {
+                     int seeds = 5, std::array<int, 3> build_volume = {0, 0, 0}) {
+  for (uint64_t seed = 1; seed <= uint64_t(test::seeds_for_run(seeds)); ++seed) {
     ExtractOptions o;
     o.parts = parts;
     o.group_size = group_size;
@@ -28,18 +29,25 @@ void expect_extracts(const std::array<int, 3>& dims, const std::vector<uint8_t>&
     v.build_volume = build_volume;
     const VerifyReport report = verify_interlocking(layout, v);
     EXPECT_TRUE(report.ok) << "seed " << seed << ": " << (report.failures.empty() ? "" : report.failures[0].message);
-    // Every domain cell is in a part (the cube is one connected volume).
+    // Every domain cell is in a part (these volumes are one connected piece), no other is.
+    std::vector<int> size(size_t(parts) + 1, 0);
     for (size_t c = 0; c < domain.size(); ++c) {
-      if (domain[c]) {
-        EXPECT_GT(layout.labels[c], 0);
-      }
+      EXPECT_EQ(layout.labels[c] > 0, domain[c] != 0) << "cell " << c;
+      ++size[size_t(layout.labels[c])];
     }
+    // The reported size ratio is the real one.
+    const auto [lo, hi] = std::minmax_element(size.begin() + 1, size.end());
+    EXPECT_NEAR(r.value().size_ratio, double(*hi) / double(*lo), 1e-12);
   }
 }
 
-TEST(ExtractParts, Cube5With6PartsRecursive) { expect_extracts({5, 5, 5}, box_domain({5, 5, 5}), 6, 3); }
-TEST(ExtractParts, Cube6With8PartsRecursive) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 8, 3); }
-TEST(ExtractParts, Cube6With8PartsGeneral) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 8, 4); }
+// Song 2012's cube results: 4^3 in 8 pieces, and up to 20 pieces on 6^3.
+TEST(ExtractParts, Cube4With8PartsRecursive) { expect_extracts({4, 4, 4}, box_domain({4, 4, 4}), 8, 3); }
+TEST(ExtractParts, Cube4With8PartsGeneral) { expect_extracts({4, 4, 4}, box_domain({4, 4, 4}), 8, 4); }
+TEST(ExtractParts, Cube5With12PartsRecursive) { expect_extracts({5, 5, 5}, box_domain({5, 5, 5}), 12, 3); }
+TEST(ExtractParts, Cube6With16PartsRecursive) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 16, 3); }
+TEST(ExtractParts, Cube6With20PartsRecursive) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 20, 3, 2); }
+TEST(ExtractParts, Cube6With20PartsGeneral) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 20, 4, 2); }
 
 TEST(ExtractParts, LShape) {
   const std::array<int, 3> dims{6, 6, 3};
@@ -48,10 +56,41 @@ TEST(ExtractParts, LShape) {
     for (int y = 3; y < 6; ++y)
       for (int x = 3; x < 6; ++x) domain[size_t((z * 6 + y) * 6 + x)] = 0;
   expect_extracts(dims, domain, 4, 3);
+  expect_extracts(dims, domain, 6, 4);
+}
+
+// A square ring (genus 1): 9x9x3 with a 3x3 hole through it.
+TEST(ExtractParts, Ring) {
+  const std::array<int, 3> dims{9, 9, 3};
+  std::vector<uint8_t> domain = box_domain(dims);
+  for (int z = 0; z < 3; ++z)
+    for (int y = 3; y < 6; ++y)
+      for (int x = 3; x < 6; ++x) domain[size_t((z * 9 + y) * 9 + x)] = 0;
+  expect_extracts(dims, domain, 6, 3);
+  expect_extracts(dims, domain, 6, 4);
 }
 
 // No part may span the cube in two directions at once.
-TEST(ExtractParts, BuildVolumeIsRespected) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 8, 4, {5, 6, 6}); }
+TEST(ExtractParts, BuildVolumeIsRespected) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 8, 4, 5, {5, 6, 6}); }
+
+// Balanced: all parts but the last (the base that holds the others) within the tolerance
+// band of the mean on a volume where the search has room.
+TEST(ExtractParts, PartsAreBalanced) {
+  ExtractOptions o;
+  o.parts = 6;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    o.seed = seed;
+    auto r = extract_parts({6, 6, 6}, box_domain({6, 6, 6}), o);
+    ASSERT_TRUE(r) << r.error().message;
+    std::vector<int> size(7, 0);
+    for (PartId l : r.value().layout.labels) ++size[size_t(l)];
+    const double mean = 216.0 / 6;
+    for (int k = 1; k < 6; ++k) {
+      EXPECT_GE(size[size_t(k)], 0.5 * mean) << "seed " << seed << " part " << k;
+      EXPECT_LE(size[size_t(k)], 1.5 * mean) << "seed " << seed << " part " << k;
+    }
+  }
+}
 
 TEST(ExtractParts, SameSeedSameLayout) {
   ExtractOptions o;
@@ -70,6 +109,17 @@ TEST(ExtractParts, TooFewVoxelsIsAnHonestError) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().code, ErrorCode::NoSolution);
   EXPECT_NE(r.error().message.find("fewer parts"), std::string::npos);
+}
+
+// A search that cannot succeed in its budget ends with NoSolution and a hint, in time.
+TEST(ExtractParts, BudgetExhaustedIsAnHonestError) {
+  ExtractOptions o;
+  o.parts = 16;  // 3x3x4 = 36 voxels in 16 parts: too small to block them all
+  o.time_limit_s = 0.5;
+  auto r = extract_parts({3, 3, 4}, box_domain({3, 3, 4}), o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::NoSolution);
+  EXPECT_NE(r.error().message.find("--group-size"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,29 @@
+// balance_parts.h — local search on a verified layout: move single voxels between parts
+// while the exact verifier still passes (private to src/stages).
+#pragma once
+
+#include <cstdint>
+
+#include "interlock/parts.h"
+#include "interlock/random.h"
+#include "interlock/verify_interlocking.h"
+
+namespace interlock::detail {
+
+struct BalanceStats {
+  int moves = 0;       // accepted voxel moves
+  int64_t trials = 0;  // verifier calls
+  double ratio_before = 0, ratio_after = 0;  // largest / smallest part
+};
+
+/// Moves boundary voxels from parts larger than mean * (1 + tolerance) to smaller
+/// neighbouring parts, and into parts smaller than mean * (1 - tolerance), accepting a move
+/// only when `verify_interlocking` passes on the result. The layout must verify on entry
+/// and verifies on return. At most `max_trials` verifier calls.
+BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, double tolerance, Rng& rng,
+                           int64_t max_trials);
+
+/// Largest over smallest part size (voxels).
+double size_ratio(const PartLayout& layout);
+
+}  // namespace interlock::detail
