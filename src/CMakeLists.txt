@@ -30,6 +30,7 @@ add_library(interlock_core STATIC
   stages/extractor_pieces.cpp
   stages/balance_parts.cpp
   stages/assembly_file.cpp
+  stages/attach_boundary.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp
   stages/choose_grid.cpp

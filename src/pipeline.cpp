@@ -34,7 +34,7 @@ VoxelCounts count(const VoxelGrid& grid) {
 Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
   PipelineResult r;
   Stopwatch watch;
-  auto done = [&](const char* stage) {
+  const std::function<void(const char*)> done = [&](const char* stage) {
     r.timings.push_back({stage, watch.lap()});
     if (on_stage) on_stage(r.timings.back());
   };
@@ -98,33 +98,80 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
     return r;
   }
 
-  // 7. Interlocking parts from the internal voxels (paper section 5, step 1; Song 2012),
-  //    each within the printer's volume less a margin for the boundary voxels added later.
-  ExtractOptions extract = options.extraction;
-  extract.seed = options.grid.seed;
-  INTERLOCK_TRY(r.build_volume_voxels, build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size));
-  extract.build_volume = r.build_volume_voxels;
-  std::vector<uint8_t> internal(r.classes.roles.size());
-  for (size_t c = 0; c < internal.size(); ++c) internal[c] = r.classes.roles[c] == CellRole::Internal;
-  INTERLOCK_TRY(r.parts, extract_parts(r.grid.dims, internal, extract));
-  r.has_parts = true;
-  done("extract");
-
-  // 8. The independent verifier, on every run: nothing unverified goes further.
-  VerifyOptions verify;
-  verify.group_size = extract.group_size;
-  verify.build_volume = extract.build_volume;
-  r.verification = verify_interlocking(r.parts.layout, verify);
-  if (!r.verification.ok)
-    return make_error(ErrorCode::Internal, "the extracted layout failed verification: " +
-                                               r.verification.failures.front().message);
-  done("verify");
+  // 7-9. Interlocking parts, boundary voxels attached, verified (make_parts below).
+  if (Status st = make_parts(r, options, done); !st) return st.error();
   if (!options.dump_dir.empty()) {
     Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);
     if (!st) return st.error();
   }
   r.peak_rss_kib = peak_rss_kib();
   return r;
+}
+
+Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
+  // 7. Interlocking parts from the internal voxels (paper section 5, step 1; Song 2012),
+  //    each within the printer's volume less a margin for the boundary voxels added later;
+  // 8. the boundary voxels attached to them (Algorithm 1). When some cannot be placed, the
+  //    parts are made again with another seed (the paper's remedy), a few times.
+  ExtractOptions extract = options.extraction;
+  INTERLOCK_TRY(r.build_volume_voxels, build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size));
+  extract.build_volume = r.build_volume_voxels;
+  AttachOptions attach;
+  attach.build_volume = full_build_volume(options.build_volume_mm, r.grid.voxel_size);
+  std::vector<uint8_t> internal(r.classes.roles.size());
+  for (size_t c = 0; c < internal.size(); ++c) internal[c] = r.classes.roles[c] == CellRole::Internal;
+  // A set of parts that attaches every voxel over normal or strong connections wins at
+  // once; otherwise the best try (fewest left over, then fewest weak) is kept.
+  auto worse = [](const AttachReport& a, const AttachReport& b) {
+    return a.unattached.size() != b.unattached.size() ? a.unattached.size() > b.unattached.size() : a.weak > b.weak;
+  };
+  bool have = false;
+  for (int tries = 1; tries <= kAttachTries; ++tries) {
+    extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
+    INTERLOCK_TRY(ExtractResult parts, extract_parts(r.grid.dims, internal, extract));
+    const PartLayout initial = parts.layout;
+    AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
+    r.attach_tries = tries;
+    if (!have || worse(r.attach, report)) {
+      r.parts = std::move(parts);
+      r.initial_layout = initial;
+      r.attach = std::move(report);
+      have = true;
+    }
+    if (r.attach.ok() && r.attach.weak == 0) break;
+  }
+  if (r.attach.ok() && r.attach.weak > 0)
+    r.warnings.push_back(std::to_string(r.attach.weak) + " boundary voxels hang on their part by a weak connection " +
+                         "(a face less than 5% inside the model): thin spots after CSG");
+  r.has_parts = true;
+  if (done) done("extract+attach");
+  if (!r.attach.ok()) {
+    const auto q = r.grid.cell_coords(r.attach.unattached.front());
+    return make_error(ErrorCode::NoSolution,
+                      std::to_string(r.attach.unattached.size()) + " boundary voxels could not be attached to any part " +
+                          "after " + std::to_string(r.attach_tries) + " sets of parts (the first at voxel (" +
+                          std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
+                          ")); try fewer parts (--parts), a larger --build-volume, a finer grid (--resolution) or another --seed");
+  }
+
+  // 9. The independent verifier, on every run: nothing unverified goes further. Blocking
+  //    counts internal contacts only; removal and the build volume all cells.
+  VerifyOptions verify;
+  verify.group_size = extract.group_size;
+  verify.build_volume = attach.build_volume;
+  r.verification = verify_interlocking(r.parts.layout, verify);
+  if (!r.verification.ok)
+    return make_error(ErrorCode::Internal, "the part layout failed verification: " +
+                                               r.verification.failures.front().message);
+  if (done) done("verify");
+  return Ok{};
+}
+
+std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double voxel_size) {
+  std::array<int, 3> v{0, 0, 0};
+  if (mm[0] <= 0 && mm[1] <= 0 && mm[2] <= 0) return v;
+  for (int a = 0; a < 3; ++a) v[size_t(a)] = int(std::floor(mm[size_t(a)] / voxel_size + 1e-9));
+  return v;
 }
 
 Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size) {

@@ -20,22 +20,36 @@ nlohmann::ordered_json counts(const VoxelCounts& c, bool classified) {
 nlohmann::ordered_json parts_object(const PipelineResult& r) {
   if (!r.has_parts) return nullptr;
   const PartLayout& layout = r.parts.layout;
-  std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
+  std::vector<int64_t> size(size_t(layout.part_count) + 1, 0), internal(size_t(layout.part_count) + 1, 0);
   for (PartId l : layout.labels) ++size[size_t(l)];
+  for (PartId l : r.initial_layout.labels) ++internal[size_t(l)];
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (int k = 1; k <= layout.part_count; ++k) {
     const int d = layout.directions[size_t(k - 1)];
     list.push_back({{"rank", k},
                     {"removal_direction", d >= 0 ? nlohmann::ordered_json(direction_name(d)) : nullptr},
-                    {"voxel_count", size[size_t(k)]}});
+                    {"voxel_count", size[size_t(k)]},
+                    {"internal_voxel_count", internal[size_t(k)]}});
   }
+  const AttachRejections& rej = r.attach.rejected;
   return {{"count", layout.part_count},
           {"verified", r.verification.ok},
           {"build_volume_voxels", r.build_volume_voxels},
           {"restarts", r.parts.restarts},
           {"balance_moves", r.parts.balance_moves},
-          {"size_ratio", r.parts.size_ratio},
+          {"internal_size_ratio", r.parts.size_ratio},
+          {"size_ratio", size_ratio(layout)},
           {"unassigned_internal_voxels", r.parts.excluded_cells},
+          {"attach",
+           {{"tries", r.attach_tries},
+            {"passes", r.attach.passes},
+            {"attached", r.attach.attached},
+            {"unattached", r.attach.unattached.size()},
+            {"rejected",
+             {{"weak_connection", rej.weak_connection},
+              {"build_volume", rej.build_volume},
+              {"blocks_earlier_part", rej.blocks_earlier},
+              {"blocked_by_later_part", rej.blocked_ahead}}}}},
           {"list", list}};
 }
 

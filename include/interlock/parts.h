@@ -22,6 +22,9 @@ struct PartLayout {
   CellIndex index(int x, int y, int z) const { return (z * dims[1] + y) * dims[0] + x; }
 };
 
-const char* direction_name(int d);  ///< "+x", "-x", ...
+const char* direction_name(int d);
+
+/// Largest over smallest part (voxel counts); infinity when a part is empty.
+double size_ratio(const PartLayout& layout);  ///< "+x", "-x", ...
 
 }  // namespace interlock

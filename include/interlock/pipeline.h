@@ -1,8 +1,8 @@
 // pipeline.h — the whole run, stage by stage, as the paper's Figure 2 lays it out.
 //
 //   load -> choose voxel size -> sample -> deform -> classify, shape graph -> saliency and
-//   saliency graph -> extract interlocking parts on the internal voxels -> verify
-//   -> (attach -> seams -> clearance -> CSG -> write: later issues)
+//   saliency graph -> extract interlocking parts on the internal voxels -> attach the
+//   boundary voxels (Algorithm 1) -> verify -> (seams -> clearance -> CSG -> write: later)
 //
 // Stages never print; the caller gets a StageEvent after each stage (for progress) and the
 // PipelineResult at the end.
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "interlock/attach_boundary.h"
 #include "interlock/choose_grid.h"
 #include "interlock/classify_voxels.h"
 #include "interlock/deform_fragments.h"
@@ -69,13 +70,21 @@ struct PipelineResult {
   // Extraction (absent with stop_before_extraction).
   bool has_parts = false;
   std::array<int, 3> build_volume_voxels{0, 0, 0};  ///< what the internal parts must fit
-  ExtractResult parts;
+  ExtractResult parts;          ///< the final layout (internal parts + attached voxels)
+  PartLayout initial_layout;    ///< the internal parts as extracted
+  AttachReport attach;
+  int attach_tries = 0;         ///< sets of parts made until every boundary voxel was placed
   VerifyReport verification;  ///< the independent check of the layout the run keeps
 };
 
 using StageCallback = std::function<void(const StageTime&)>;
 
 Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage = {});
+
+/// Stages 7-9 on a result that has been voxelized and analysed (run_pipeline with
+/// stop_before_extraction): extraction, attachment (with new seeds when voxels are left),
+/// verification; `done` is called after each stage. Fails like run_pipeline.
+Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done = {});
 
 /// The run report as JSON (what `interlock --json` prints).
 std::string pipeline_report_json(const PipelineResult& result, const PipelineOptions& options);
@@ -85,6 +94,10 @@ std::string pipeline_report_json(const PipelineResult& result, const PipelineOpt
 /// when there is no build volume. InvalidArgument when the volume holds too few voxels.
 constexpr int kBoundaryMarginVoxels = 2;
 Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size);
+/// The whole build volume in voxels (what a finished part must fit); all 0 when none.
+std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double voxel_size);
+/// Sets of parts made before the run gives up on attaching the boundary voxels.
+constexpr int kAttachTries = 8;
 /// Peak resident set size of this process so far, KiB (0 where unknown).
 int64_t peak_rss_kib();
 

@@ -64,7 +64,9 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
     std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
     for (PartId l : layout.labels) ++size[size_t(l)];
     out << "parts        " << layout.part_count << " interlocking parts (" << (r.verification.ok ? "verified" : "NOT verified")
-        << "), largest/smallest " << fixed(r.parts.size_ratio) << "\n";
+        << "), largest/smallest " << fixed(size_ratio(layout)) << "; " << r.attach.attached
+        << " boundary voxels attached in " << r.attach.passes << " passes"
+        << (r.attach_tries > 1 ? " (parts made " + std::to_string(r.attach_tries) + " times)" : std::string()) << "\n";
     out << "disassembly ";
     for (int k = 1; k <= layout.part_count; ++k) {
       const int dir = layout.directions[size_t(k - 1)];

@@ -4,7 +4,16 @@
 #include <algorithm>
 #include <cmath>
 
-namespace interlock::detail {
+namespace interlock {
+
+double size_ratio(const PartLayout& layout) {
+  std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
+  for (PartId l : layout.labels) ++size[size_t(l)];
+  const auto [lo, hi] = std::minmax_element(size.begin() + 1, size.end());
+  return *lo > 0 ? double(*hi) / double(*lo) : INFINITY;
+}
+
+namespace detail {
 
 namespace {
 
@@ -22,12 +31,6 @@ CellIndex neighbour(const PartLayout& g, CellIndex c, int d) {
 }
 
 }  // namespace
-
-double size_ratio(const PartLayout& layout) {
-  const std::vector<int64_t> size = part_sizes(layout);
-  const auto [lo, hi] = std::minmax_element(size.begin() + 1, size.end());
-  return *lo > 0 ? double(*hi) / double(*lo) : INFINITY;
-}
 
 BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, double tolerance, Rng& rng,
                            int64_t max_trials) {
@@ -87,4 +90,5 @@ BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, doub
   return stats;
 }
 
-}  // namespace interlock::detail
+}  // namespace detail
+}  // namespace interlock

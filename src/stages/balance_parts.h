@@ -23,7 +23,5 @@ struct BalanceStats {
 BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, double tolerance, Rng& rng,
                            int64_t max_trials);
 
-/// Largest over smallest part size (voxels).
-double size_ratio(const PartLayout& layout);
 
 }  // namespace interlock::detail

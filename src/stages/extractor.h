@@ -51,6 +51,8 @@ struct SearchKnobs {
   double size_weight = 0.5; // score per voxel away from the target size
   bool grow_to_max = true;  // grow to the largest allowed size, testing every size on the way
   double thin_weight = 10;  // score per thin remainder cell next to the piece
+  double box_weight = 30;   // score per voxel the remainder overshoots the build volume
+  double box_face_bonus = 1;  // growth weight factor 1 + this on the remainder's box faces
 };
 
 class Extractor {
@@ -77,6 +79,14 @@ class Extractor {
     return (q[2] * dims_[1] + q[1]) * dims_[0] + q[0];
   }
   bool in_r(CellIndex c) const { return c >= 0 && label_[size_t(c)] == 0; }
+  int coord(CellIndex c, int a) const {
+    return a == 0 ? c % dims_[0] : a == 1 ? (c / dims_[0]) % dims_[1] : c / (dims_[0] * dims_[1]);
+  }
+  /// Voxels by which the remainder minus the piece overshoots the build volume (sorted
+  /// extents against sorted limits, summed); 0 without a build volume.
+  double box_excess(const std::vector<uint8_t>& in_piece) const;
+  /// Whether c lies on a face of the remainder's box (as of the last accessibility()).
+  bool on_box_face(CellIndex c) const;
   /// A remainder cell (not in the piece) right next to the piece along e, or -1: the
   /// contact that blocks the piece along e.
   CellIndex remainder_contact(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece, int e) const {
@@ -191,6 +201,7 @@ class Extractor {
   int64_t cells_ = 0;
   std::vector<int16_t> label_;
   std::vector<float> acc_;
+  std::array<int, 3> r_lo_{0, 0, 0}, r_hi_{0, 0, 0};  // the remainder's box
   std::vector<uint32_t> stamp_;
   uint32_t stamp_value_ = 0;
   std::vector<CellIndex> parent_;

@@ -328,7 +328,6 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
   for (CellIndex c : piece)
     for (int e = 0; e < 6; ++e) add_front(step(c, e));
   int lo[3], hi[3];
-  auto coord = [&](CellIndex c, int a) { return a == 0 ? c % dims_[0] : a == 1 ? (c / dims_[0]) % dims_[1] : c / (dims_[0] * dims_[1]); };
   for (int a = 0; a < 3; ++a) {
     lo[a] = dims_[size_t(a)];
     hi[a] = -1;
@@ -379,7 +378,10 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
         return;
       }
     }
-    set_w(en, std::pow(sum + 1e-6, -o_.beta));
+    // With a build volume, cells on the remainder's box faces are preferred, so the box
+    // shrinks (ALGORITHM.md §2.5): the last part is what remains and must fit too.
+    const double face = o_.build_volume[0] > 0 && on_box_face(en.u) ? 1 + knobs.box_face_bonus : 1;
+    set_w(en, face * std::pow(sum + 1e-6, -o_.beta));
   };
   while (int64_t(piece.size()) < target) {
     for (int32_t sl : dirty)
@@ -489,6 +491,44 @@ void Extractor::accessibility() {
   std::vector<uint8_t> remainder(size_t(cells_), 0);
   for (int64_t c = 0; c < cells_; ++c) remainder[size_t(c)] = label_[size_t(c)] == 0;
   acc_ = detail::accessibility(dims_, remainder);
+  // The remainder's box, for steering it into the build volume.
+  for (int a = 0; a < 3; ++a) {
+    r_lo_[size_t(a)] = dims_[size_t(a)];
+    r_hi_[size_t(a)] = -1;
+  }
+  for (int64_t c = 0; c < cells_; ++c)
+    if (remainder[size_t(c)])
+      for (int a = 0; a < 3; ++a) {
+        const int q = coord(CellIndex(c), a);
+        r_lo_[size_t(a)] = std::min(r_lo_[size_t(a)], q);
+        r_hi_[size_t(a)] = std::max(r_hi_[size_t(a)], q);
+      }
+}
+
+double Extractor::box_excess(const std::vector<uint8_t>& in_piece) const {
+  if (o_.build_volume[0] <= 0) return 0;
+  int lo[3] = {dims_[0], dims_[1], dims_[2]}, hi[3] = {-1, -1, -1};
+  for (int64_t c = 0; c < cells_; ++c)
+    if (in_r(CellIndex(c)) && !in_piece[size_t(c)])
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], coord(CellIndex(c), a));
+        hi[a] = std::max(hi[a], coord(CellIndex(c), a));
+      }
+  if (hi[0] < 0) return 0;
+  std::array<int, 3> e = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1}, w = o_.build_volume;
+  std::sort(e.begin(), e.end());
+  std::sort(w.begin(), w.end());
+  double excess = 0;
+  for (int a = 0; a < 3; ++a) excess += std::max(0, e[size_t(a)] - w[size_t(a)]);
+  return excess;
+}
+
+bool Extractor::on_box_face(CellIndex c) const {
+  for (int a = 0; a < 3; ++a) {
+    const int q = coord(c, a);
+    if (q == r_lo_[size_t(a)] || q == r_hi_[size_t(a)]) return true;
+  }
+  return false;
 }
 
 }  // namespace interlock::detail

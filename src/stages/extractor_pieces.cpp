@@ -35,7 +35,7 @@ double Extractor::score(const std::vector<CellIndex>& piece, const std::vector<u
         thin += nb <= 2;
       }
   }
-  return delta + knobs.thin_weight * thin + knobs.noise * rng_.uniform();
+  return delta + knobs.thin_weight * thin + knobs.box_weight * box_excess(in_piece) + knobs.noise * rng_.uniform();
 }
 
 void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
@@ -82,7 +82,10 @@ void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
     const double sc = score(piece, in_piece);
     out.push_back({{std::move(piece), d1}, sc});
   }
-  // Keys stay in the order they were drawn: the restarts give the variety.
+  // With a build volume the keys are ranked too (the box comes first); without one they
+  // stay in the order drawn: the restarts give the variety.
+  if (o_.build_volume[0] > 0)
+    std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
 }
 
 void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target, std::vector<Candidate>& out) {

@@ -86,12 +86,18 @@ TEST(Cli, RunReportsVoxelizationAsJsonAndDumpsFiles) {
   EXPECT_EQ(j["format"], "interlock-report");
   EXPECT_EQ(j["grid"]["dims"][0], 16);
   EXPECT_EQ(j["grid"]["dims"][1], 16);
-  // Four verified parts made of internal voxels: their sizes add up to the internal volume.
+  // Four verified parts: their internal cores add up to the internal volume, and with the
+  // attached boundary voxels they hold every voxel.
   EXPECT_EQ(j["parts"]["count"], 4);
   EXPECT_EQ(j["parts"]["verified"], true);
-  int64_t in_parts = 0;
-  for (const auto& part : j["parts"]["list"]) in_parts += part["voxel_count"].get<int64_t>();
+  int64_t in_parts = 0, all = 0;
+  for (const auto& part : j["parts"]["list"]) {
+    in_parts += part["internal_voxel_count"].get<int64_t>();
+    all += part["voxel_count"].get<int64_t>();
+  }
   EXPECT_EQ(in_parts + j["parts"]["unassigned_internal_voxels"].get<int64_t>(), j["voxels"]["internal"].get<int64_t>());
+  EXPECT_EQ(all, j["voxels"]["total"].get<int64_t>());
+  EXPECT_EQ(j["parts"]["attach"]["unattached"], 0);
   EXPECT_TRUE(j["parts"]["list"][3]["removal_direction"].is_null());  // the last part stays
   EXPECT_TRUE(std::filesystem::exists(dump + "/parts.ply"));
   EXPECT_EQ(j["options"]["seed"], 3);

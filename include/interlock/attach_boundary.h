@@ -1,0 +1,59 @@
+// attach_boundary.h — stage 7: attach the boundary voxels to the initial parts (the
+// paper's Algorithm 1, section 5 step 2; the blocking check of ALGORITHM.md §4.2).
+//
+// In:  the verified layout of the internal parts, the voxel grid (face contacts) and the
+//      classes. Every non-empty cell without a part is to be attached (boundary voxels and
+//      internal voxels outside the extraction's connected volume).
+// Method (Algorithm 1): passes over the unattached voxels in cell order; for each, every
+//      face-neighbouring part P_k is skipped when the strongest face contact between the
+//      voxel and P_k is none or weak (the shape connection graph), when P_k's voxel box
+//      would no longer fit the build volume, or when the voxel would block a part from
+//      P_1 to P_k: it lies in the sweep of an earlier part P_j (j < k; P_k is still in place
+//      when P_j leaves), or a later part lies ahead of it along P_k's direction (P_k could
+//      not leave). Among the rest, the part with the largest contact area wins. A pass that
+//      attaches nothing ends the stage.
+// Out: the layout with the attached voxels labelled; the report lists what stayed
+//      unattached (the caller regenerates the parts with another seed).
+// Never breaks: parts stay face-connected, removable in order, within the build volume;
+//      blocking counts solid contacts only, so it cannot weaken.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "interlock/classify_voxels.h"
+#include "interlock/grid.h"
+#include "interlock/parts.h"
+
+namespace interlock {
+
+struct AttachOptions {
+  std::array<int, 3> build_volume{0, 0, 0};  ///< per part, in voxels, any axis order; 0 = none
+  /// Before Algorithm 1, grow each part into the voxels of its own exit sweep (which no
+  /// later part may take), with the same checks (ALGORITHM.md §4.3).
+  bool forced_pass = true;
+  /// After Algorithm 1 stalls, attach what is left over weak connections too (counted in
+  /// AttachReport::weak; the pipeline prefers a set of parts that needs none).
+  bool weak_fallback = true;
+};
+
+/// Why a candidate part was passed over (counted over the whole stage).
+struct AttachRejections {
+  int64_t weak_connection = 0, build_volume = 0, blocks_earlier = 0, blocked_ahead = 0;
+};
+
+struct AttachReport {
+  int passes = 0;
+  int64_t attached = 0;  ///< all attached voxels, the forced ones included
+  int64_t forced = 0;    ///< attached by the forced pass
+  int64_t weak = 0;      ///< attached over a weak connection (the fallback)
+  std::vector<CellIndex> unattached;  ///< empty on success
+  AttachRejections rejected;
+  bool ok() const { return unattached.empty(); }
+};
+
+AttachReport attach_boundary_voxels(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes,
+                                    const AttachOptions& options);
+
+}  // namespace interlock
