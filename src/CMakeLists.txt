@@ -31,6 +31,7 @@ add_library(interlock_core STATIC
   stages/balance_parts.cpp
   stages/assembly_file.cpp
   stages/attach_boundary.cpp
+  stages/refine_seams.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp
   stages/choose_grid.cpp

@@ -154,11 +154,15 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
                           ")); try fewer parts (--parts), a larger --build-volume, a finer grid (--resolution) or another --seed");
   }
 
-  // 9. The independent verifier, on every run: nothing unverified goes further. Blocking
-  //    counts internal contacts only; removal and the build volume all cells.
+  // 9. Cutting seams moved off salient regions (paper step 3): verified voxel moves.
   VerifyOptions verify;
   verify.group_size = extract.group_size;
   verify.build_volume = attach.build_volume;
+  r.seams = refine_seams(r.parts.layout, r.voxels, r.saliency_graph, verify, options.seams);
+  if (done) done("seams");
+
+  // 10. The independent verifier, on every run: nothing unverified goes further. Blocking
+  //     counts internal contacts only; removal and the build volume all cells.
   r.verification = verify_interlocking(r.parts.layout, verify);
   if (!r.verification.ok)
     return make_error(ErrorCode::Internal, "the part layout failed verification: " +

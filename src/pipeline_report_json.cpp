@@ -50,6 +50,11 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
               {"build_volume", rej.build_volume},
               {"blocks_earlier_part", rej.blocks_earlier},
               {"blocked_by_later_part", rej.blocked_ahead}}}}},
+          {"seams",
+           {{"score_before", r.seams.score_before},
+            {"score_after", r.seams.score_after},
+            {"moves", r.seams.moves},
+            {"trials", r.seams.trials}}},
           {"list", list}};
 }
 
@@ -82,7 +87,8 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"parts", o.extraction.parts},
         {"group_size", o.extraction.group_size},
         {"build_volume_mm", o.build_volume_mm},
-        {"time_limit_s", o.extraction.time_limit_s}}},
+        {"time_limit_s", o.extraction.time_limit_s},
+        {"seams", o.seams.enabled}}},
       {"grid",
        {{"origin_mm", {r.grid.origin.x, r.grid.origin.y, r.grid.origin.z}},
         {"voxel_size_mm", r.grid.voxel_size},

@@ -21,7 +21,8 @@ add_executable(interlock_unit_tests
   unit/mesh_saliency_test.cpp
   unit/verify_interlocking_test.cpp
   unit/extract_parts_test.cpp
-  unit/attach_boundary_test.cpp)
+  unit/attach_boundary_test.cpp
+  unit/refine_seams_test.cpp)
 target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support interlock_cgal GTest::gtest_main)
 interlock_target_flags(interlock_unit_tests)
 gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -20,6 +20,13 @@ struct PartLayout {
 
   int64_t cell_count() const { return int64_t(dims[0]) * dims[1] * dims[2]; }
   CellIndex index(int x, int y, int z) const { return (z * dims[1] + y) * dims[0] + x; }
+  /// The face neighbour of c across direction d (0..5), or -1 outside the grid.
+  CellIndex neighbour(CellIndex c, int d) const {
+    int q[3] = {c % dims[0], (c / dims[0]) % dims[1], c / (dims[0] * dims[1])};
+    q[d >> 1] += (d & 1) ? -1 : 1;
+    if (q[d >> 1] < 0 || q[d >> 1] >= dims[size_t(d >> 1)]) return -1;
+    return index(q[0], q[1], q[2]);
+  }
 };
 
 const char* direction_name(int d);

@@ -2,7 +2,8 @@
 //
 //   load -> choose voxel size -> sample -> deform -> classify, shape graph -> saliency and
 //   saliency graph -> extract interlocking parts on the internal voxels -> attach the
-//   boundary voxels (Algorithm 1) -> verify -> (seams -> clearance -> CSG -> write: later)
+//   boundary voxels (Algorithm 1) -> seams off salient regions -> verify -> (clearance -> CSG
+//   -> write: later)
 //
 // Stages never print; the caller gets a StageEvent after each stage (for progress) and the
 // PipelineResult at the end.
@@ -19,6 +20,7 @@
 #include "interlock/extract_parts.h"
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_saliency.h"
+#include "interlock/refine_seams.h"
 #include "interlock/saliency_graph.h"
 #include "interlock/verify_interlocking.h"
 #include "interlock/result.h"
@@ -34,6 +36,7 @@ struct PipelineOptions {
   SaliencyOptions saliency;
   ExtractOptions extraction;  ///< parts, group size, time limit (seed: grid.seed; build volume: below)
   std::array<double, 3> build_volume_mm{0, 0, 0};  ///< the printer's, any orientation; 0 = none
+  SeamOptions seams;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
 };
@@ -73,6 +76,7 @@ struct PipelineResult {
   ExtractResult parts;          ///< the final layout (internal parts + attached voxels)
   PartLayout initial_layout;    ///< the internal parts as extracted
   AttachReport attach;
+  SeamReport seams;
   int attach_tries = 0;         ///< sets of parts made until every boundary voxel was placed
   VerifyReport verification;  ///< the independent check of the layout the run keeps
 };

@@ -112,6 +112,12 @@ OPTIONS
         axis-aligned orientation. The parts made from internal voxels keep two voxels per
         axis free for the boundary voxels attached around them. Default: no limit.
 
+    --no-seams
+        Keep the cutting seams where attachment left them. By default boundary voxels move
+        between parts where that takes a seam off a salient region (mesh saliency), each
+        move kept only if the layout still verifies; the report gives the seam score (sum
+        of saliency products across part boundaries) before and after.
+
     --time-limit S
         Seconds the part search may take before it gives up (exit status 3). Default: 20.
 

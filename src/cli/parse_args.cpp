@@ -14,6 +14,7 @@ struct Parser {
   std::string unit = "mm";
   bool no_repair = false;
   bool no_deform = false;
+  bool no_seams = false;
   std::string build_volume;
 
   Parser() {
@@ -41,6 +42,7 @@ struct Parser {
     app.add_option("--group-size", p.extraction.group_size);
     app.add_option("--build-volume", build_volume);
     app.add_option("--time-limit", p.extraction.time_limit_s);
+    app.add_flag("--no-seams", no_seams);
     app.add_option("--dump-dir", p.dump_dir);
     app.add_option("input", p.input);
   }
@@ -94,6 +96,7 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   if (!std::isfinite(po.load.scale) || po.load.scale <= 0) return bad("--scale must be a positive finite number");
   po.load.repair = !p.no_repair;
   po.deform.enabled = !p.no_deform;
+  po.seams.enabled = !p.no_seams;
   if (po.grid.resolution < 2 || po.grid.resolution > 1000) return bad("--resolution must be between 2 and 1000");
   if (!(po.grid.voxel_size_mm >= 0) || !std::isfinite(po.grid.voxel_size_mm))
     return bad("--voxel-size must be a positive number of mm");

@@ -67,6 +67,8 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
         << "), largest/smallest " << fixed(size_ratio(layout)) << "; " << r.attach.attached
         << " boundary voxels attached in " << r.attach.passes << " passes"
         << (r.attach_tries > 1 ? " (parts made " + std::to_string(r.attach_tries) + " times)" : std::string()) << "\n";
+    out << "seams        saliency score " << fixed(r.seams.score_before) << " -> " << fixed(r.seams.score_after) << " ("
+        << r.seams.moves << " voxels moved)\n";
     out << "disassembly ";
     for (int k = 1; k <= layout.part_count; ++k) {
       const int dir = layout.directions[size_t(k - 1)];

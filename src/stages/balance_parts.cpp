@@ -23,13 +23,6 @@ std::vector<int64_t> part_sizes(const PartLayout& layout) {
   return size;
 }
 
-CellIndex neighbour(const PartLayout& g, CellIndex c, int d) {
-  int q[3] = {c % g.dims[0], (c / g.dims[0]) % g.dims[1], c / (g.dims[0] * g.dims[1])};
-  q[d >> 1] += (d & 1) ? -1 : 1;
-  if (q[d >> 1] < 0 || q[d >> 1] >= g.dims[size_t(d >> 1)]) return -1;
-  return g.index(q[0], q[1], q[2]);
-}
-
 }  // namespace
 
 BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, double tolerance, Rng& rng,
@@ -56,7 +49,7 @@ BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, doub
       const PartId a = layout.labels[size_t(c)];
       if (a == 0) continue;
       for (int d = 0; d < 6; ++d) {
-        const CellIndex q = neighbour(layout, c, d);
+        const CellIndex q = layout.neighbour(c, d);
         if (q < 0) continue;
         const PartId b = layout.labels[size_t(q)];
         if (b == 0 || b == a || size[size_t(a)] <= size[size_t(b)] + 1) continue;

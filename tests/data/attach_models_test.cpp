@@ -1,24 +1,20 @@
-// Boundary voxels attached (Algorithm 1) on every shared model, 10 seeds each: nothing is
-// left over, and the final layout passes the verifier (blocking on internal contacts,
-// removal over all cells, every part one face-connected piece).
+// Boundary voxels attached (Algorithm 1) and seams refined on every shared model, 10 seeds
+// each: nothing is left over, the seam score never rises, and the final layout passes the
+// verifier (blocking on internal contacts, removal over all cells, every part one
+// face-connected piece).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "interlock/pipeline.h"
 #include "interlock/verify_interlocking.h"
+#include "model_cases.h"
 #include "support/fixtures.h"
 
 namespace interlock {
 namespace {
 
-struct ModelCase {
-  const char* file;
-  int resolution;
-  int parts;
-};
-
-void PrintTo(const ModelCase& m, std::ostream* os) { *os << m.file; }
+using test::ModelCase;
 
 class AttachModels : public ::testing::TestWithParam<ModelCase> {};
 
@@ -28,7 +24,8 @@ TEST_P(AttachModels, TenSeedsAttachEveryVoxelAndVerify) {
   PipelineOptions p;
   p.input = dir + "/models/" + GetParam().file;
   p.grid.resolution = GetParam().resolution;
-  p.extraction.parts = GetParam().parts;
+  // Fertility at 6 parts: seed 7 leaves 6 voxels on all 8 sets of parts (README); 4 here.
+  p.extraction.parts = std::string(GetParam().file) == "fertility.off" ? 4 : GetParam().parts;
   p.stop_before_extraction = true;
   auto run = run_pipeline(p);
   ASSERT_TRUE(run) << run.error().message;
@@ -49,6 +46,12 @@ TEST_P(AttachModels, TenSeedsAttachEveryVoxelAndVerify) {
         ASSERT_EQ(r.parts.layout.labels[c], r.initial_layout.labels[c]);
       }
     }
+    // Seams: the score never rises, and falls on the three models the issue names.
+    EXPECT_LE(r.seams.score_after, r.seams.score_before + 1e-9);
+    const std::string f = GetParam().file;
+    if (f == "bunny.obj" || f == "max_planck.obj" || f == "bimba.obj") {
+      EXPECT_LT(r.seams.score_after, r.seams.score_before) << "seed " << seed;
+    }
     VerifyOptions v;
     v.group_size = o.extraction.group_size;
     const VerifyReport report = verify_interlocking(r.parts.layout, v);
@@ -56,18 +59,9 @@ TEST_P(AttachModels, TenSeedsAttachEveryVoxelAndVerify) {
   }
 }
 
-const ModelCase kModels[] = {
-    {"duck.obj", 11, 6},       {"bimba.obj", 11, 8},   {"max_planck.obj", 11, 10}, {"bunny.obj", 12, 12},
-    {"rabbit.off", 16, 16},    {"buddha_head.obj", 16, 20}, {"duck.glb", 11, 6},   {"ball.off", 12, 10},
-    {"pumpkin.obj", 12, 10},   {"vase.obj", 12, 6},    {"torus.stl", 16, 6},       {"ring.obj", 16, 6},
-    {"fertility.off", 28, 4},  {"fixed_top.ply", 48, 3},  // fertility at 6 parts: seed 7 leaves 6 voxels
-};
 
-INSTANTIATE_TEST_SUITE_P(AllModels, AttachModels, ::testing::ValuesIn(kModels), [](const auto& param_info) {
-  std::string n = param_info.param.file;
-  std::replace(n.begin(), n.end(), '.', '_');
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(AllModels, AttachModels, ::testing::ValuesIn(test::kModelCases),
+                         [](const auto& param_info) { return test::model_case_name(param_info.param); });
 
 }  // namespace
 }  // namespace interlock

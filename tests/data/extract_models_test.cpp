@@ -8,18 +8,13 @@
 #include "interlock/extract_parts.h"
 #include "interlock/pipeline.h"
 #include "interlock/verify_interlocking.h"
+#include "model_cases.h"
 #include "support/fixtures.h"
 
 namespace interlock {
 namespace {
 
-struct ModelCase {
-  const char* file;
-  int resolution;
-  int parts;
-};
-
-void PrintTo(const ModelCase& m, std::ostream* os) { *os << m.file; }
+using test::ModelCase;
 
 class ExtractModels : public ::testing::TestWithParam<ModelCase> {};
 
@@ -59,21 +54,9 @@ TEST_P(ExtractModels, TwentySeedsVerifiedAtGroupSizes3And4) {
     }
 }
 
-const ModelCase kModels[] = {
-    // Table 1: grid (longest axis) and part count as in the paper.
-    {"duck.obj", 11, 6}, {"bimba.obj", 11, 8}, {"max_planck.obj", 11, 10}, {"bunny.obj", 12, 12},
-    {"rabbit.off", 16, 16}, {"buddha_head.obj", 16, 20},
-    // The rest of ../shared/data/models.
-    {"duck.glb", 11, 6}, {"ball.off", 12, 10}, {"pumpkin.obj", 12, 10}, {"vase.obj", 12, 6},
-    {"torus.stl", 16, 6}, {"ring.obj", 16, 6}, {"fertility.off", 28, 6},
-    {"fixed_top.ply", 48, 3},  // a 10 mm plate: only a fine grid has internal voxels
-};
 
-INSTANTIATE_TEST_SUITE_P(AllModels, ExtractModels, ::testing::ValuesIn(kModels), [](const auto& param_info) {
-  std::string n = param_info.param.file;
-  std::replace(n.begin(), n.end(), '.', '_');
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(AllModels, ExtractModels, ::testing::ValuesIn(test::kModelCases),
+                         [](const auto& param_info) { return test::model_case_name(param_info.param); });
 
 }  // namespace
 }  // namespace interlock

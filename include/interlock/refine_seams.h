@@ -1,0 +1,40 @@
+// refine_seams.h — stage 8: move cutting seams off salient regions (paper section 5,
+// step 3; ALGORITHM.md §4.4).
+//
+// Seam score: the sum of saliency products (the saliency connection graph) over pairs of
+// neighbouring boundary voxels that lie in different parts. For each such pair, strongest
+// first, the two voxels are tried in one part: either one moves to the other's part. A move
+// is kept when it lowers the score, the voxel touches its new part over a normal or strong
+// face (no fragile bridges), and the whole layout still passes the verifier (parts
+// connected, removable in order, interlocking, within the build volume). Sweeps repeat
+// while they improve, within a trial budget. The score never rises.
+#pragma once
+
+#include <cstdint>
+
+#include "interlock/classify_voxels.h"
+#include "interlock/grid.h"
+#include "interlock/parts.h"
+#include "interlock/saliency_graph.h"
+#include "interlock/verify_interlocking.h"
+
+namespace interlock {
+
+struct SeamOptions {
+  bool enabled = true;
+  int64_t max_trials = 20000;  ///< verifier calls
+};
+
+struct SeamReport {
+  double score_before = 0, score_after = 0;
+  int moves = 0;
+  int64_t trials = 0;
+};
+
+/// The seam score of a layout.
+double seam_score(const PartLayout& layout, const SaliencyGraph& saliency);
+
+SeamReport refine_seams(PartLayout& layout, const VoxelGrid& grid, const SaliencyGraph& saliency,
+                        const VerifyOptions& verify, const SeamOptions& options);
+
+}  // namespace interlock
