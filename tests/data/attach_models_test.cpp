@@ -65,3 +65,30 @@ INSTANTIATE_TEST_SUITE_P(AllModels, AttachModels, ::testing::ValuesIn(test::kMod
 
 }  // namespace
 }  // namespace interlock
+
+namespace interlock {
+namespace {
+
+// A build volume below the model's size: every finished part fits it (the duck is 2 units
+// long; 1.8^3 leaves 10 voxels per axis, 8 for the internal parts). Seed 1: the steering is
+// not strong enough for every seed yet (README, known limits).
+TEST(AttachModels, DuckFitsABuildVolumeBelowItsSize) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions p;
+  p.input = dir + "/models/duck.obj";
+  p.grid.resolution = 11;
+  p.extraction.parts = 6;
+  p.build_volume_mm = {1.8, 1.8, 1.8};
+  auto r = run_pipeline(p);
+  ASSERT_TRUE(r) << r.error().message;
+  const Vec3 size = r.value().input.bbox_mm.size();
+  ASSERT_GT(std::max({size.x, size.y, size.z}), 1.8);
+  VerifyOptions v;
+  v.build_volume = full_build_volume(p.build_volume_mm, r.value().grid.voxel_size);
+  EXPECT_TRUE(verify_interlocking(r.value().parts.layout, v).ok);
+  EXPECT_TRUE(r.value().attach.ok());
+}
+
+}  // namespace
+}  // namespace interlock
