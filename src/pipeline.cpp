@@ -128,7 +128,12 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   bool have = false;
   for (int tries = 1; tries <= kAttachTries; ++tries) {
     extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
-    INTERLOCK_TRY(ExtractResult parts, extract_parts(r.grid.dims, internal, extract));
+    auto extracted = extract_parts(r.grid.dims, internal, extract);
+    if (!extracted) {
+      if (!have) return extracted.error();
+      break;  // keep the best set so far: its leftovers say more than "no layout"
+    }
+    ExtractResult parts = std::move(extracted.value());
     const PartLayout initial = parts.layout;
     AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
     r.attach_tries = tries;

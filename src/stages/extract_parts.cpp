@@ -112,8 +112,8 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
     }
     // Every result passes the independent verifier before it leaves this stage.
     if (!verify_interlocking(layout, verify).ok) continue;
-    // The search accepts pieces down to half their target; even the sizes out by single
-    // voxel moves, each one verified.
+    // The search accepts pieces well below their target (SearchKnobs::min_fill); even the
+    // sizes out by single voxel moves, each one verified.
     Rng balance_rng(options.seed ^ 0x62616c616e6365ull);
     const detail::BalanceStats stats = detail::balance_parts(layout, verify, options.size_tolerance, balance_rng,
                                                              std::min<int64_t>(20 * domain + 1000, 4000000 / domain));

@@ -49,7 +49,6 @@ struct SearchKnobs {
   double noise = 1.0;       // random share of the ranking score
   int64_t node_budget = 0;  // pieces placed per attempt before a restart (0: 30 n)
   double size_weight = 0.5; // score per voxel away from the target size
-  bool grow_to_max = true;  // grow to the largest allowed size, testing every size on the way
   double thin_weight = 10;  // score per thin remainder cell next to the piece
   double box_weight = 30;   // score per voxel the remainder overshoots the build volume
   double box_face_bonus = 1;  // growth weight factor 1 + this on the remainder's box faces

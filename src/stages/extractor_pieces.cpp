@@ -189,7 +189,8 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
       // Every size between min_fill and max of the growth is a candidate: keep the best.
       double best = INFINITY;
       std::vector<CellIndex> best_piece;
-      // Large pieces are tested at about 16 sizes, not at every step (each test is O(V)).
+      // Large pieces are tested at about 16 sizes, not at every step (each test walks the
+      // piece and the group's cells).
       const size_t stride = size_t(std::max<int64_t>(1, target / 16));
       size_t tested = 0;
       auto consider = [&] {
@@ -201,15 +202,15 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
         if (!local_test(pieces, piece, in_piece)) return;
         // Before the base: what remains is the last part, so it must fit as well.
         if (last_cut && box_excess(in_piece) > 0) return;
-          const double sc = score(piece, in_piece) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target));
+        const double sc = score(piece, in_piece) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target));
         if (sc < best) {
           best = sc;
           best_piece = piece;
         }
       };
-      if (!remainder_connected(in_piece)) continue;
+      // The remainder is still connected: S2 checked it, block_along and expand keep it so.
       consider();
-      expand(piece, in_piece, forbid, d, knobs.grow_to_max ? max_size : target, max_size, consider);
+      expand(piece, in_piece, forbid, d, max_size, max_size, consider);
       if (best < INFINITY) out.push_back({{std::move(best_piece), d}, best});
     }
   }
