@@ -1,5 +1,5 @@
 # CGAL lives only here (src/cgal), behind a CGAL-free header.
-add_library(interlock_cgal STATIC cgal/surface_ops.cpp)
+add_library(interlock_cgal STATIC cgal/surface_ops.cpp cgal/csg_corefine.cpp cgal/csg_nef.cpp)
 set_target_properties(interlock_cgal PROPERTIES INTERLOCK_CGAL TRUE)
 target_include_directories(interlock_cgal PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_cgal PRIVATE CGAL::CGAL)
@@ -9,7 +9,7 @@ interlock_target_flags(interlock_cgal)
 
 # OpenMesh and tinygltf live only here (src/io).
 add_library(interlock_io STATIC io/openmesh_reader.cpp io/gltf_reader.cpp io/read_mesh_file.cpp
-  io/format_precheck.cpp)
+  io/format_precheck.cpp io/write_stl.cpp)
 target_include_directories(interlock_io PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_io PRIVATE OpenMeshCore TinyGLTF::TinyGLTF)
 interlock_target_flags(interlock_io)
@@ -22,6 +22,11 @@ add_library(interlock_core STATIC
   detail/ray_parity.cpp
   detail/voxel_components.cpp
   detail/mean_curvature.cpp
+  detail/box_union_mesh.cpp
+  detail/sha256.cpp
+  stages/output_folder.cpp
+  stages/part_solids.cpp
+  stages/cut_parts.cpp
   stages/mesh_saliency.cpp
   stages/saliency_graph.cpp
   verify/verify_interlocking.cpp

@@ -3,10 +3,15 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
+#include "detail/sha256.h"
+#include "interlock/output_folder.h"
 #include "interlock/timer.h"
+#include "io/write_stl.h"
 #include "stages/dump_voxels.h"
 
 namespace interlock {
@@ -39,6 +44,10 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
     if (on_stage) on_stage(r.timings.back());
   };
 
+  // 0. An output folder that cannot be written fails now, not after the work.
+  if (!options.output_dir.empty())
+    if (Status st = check_output_folder(options.output_dir, options.force); !st) return st.error();
+
   // 1. Load and check the input (closed, oriented, no self-intersections; mm).
   INTERLOCK_TRY(LoadedMesh loaded, load_mesh(options.input, options.load));
   r.input = loaded.report;
@@ -51,6 +60,10 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   r.grid_trials = int(choice.trials.size());
   r.chosen_trial = choice.chosen_trial;
   r.before_deformation = count(choice.grid);
+  if (!options.stop_before_extraction && !options.stop_before_csg && !(options.solids.clearance_mm < 0.5 * r.grid.voxel_size))
+    return make_error(ErrorCode::InvalidArgument,
+                      "--clearance " + std::to_string(options.solids.clearance_mm) + " mm is not below half the voxel size (" +
+                          std::to_string(r.grid.voxel_size) + " mm); use a smaller clearance, a lower --resolution or --scale");
   done("voxelize");
   if (!options.dump_dir.empty()) {
     std::error_code ec;
@@ -104,8 +117,86 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
     Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);
     if (!st) return st.error();
   }
+  if (options.stop_before_csg) {
+    r.peak_rss_kib = peak_rss_kib();
+    return r;
+  }
+
+  // 11-12. Clearance on the voxel solids, CSG with the deformed model, every part checked.
+  if (Status st = make_geometry(r, options, done); !st) return st.error();
+
+  // 13. The output folder: part_NN.stl in assembled position, assembly.json; all or nothing.
+  if (!options.output_dir.empty()) {
+    if (auto sha = detail::sha256_file(options.input)) r.input_sha256 = *sha;
+    r.peak_rss_kib = peak_rss_kib();
+    std::vector<OutputFile> files;
+    for (int k = 1; k <= r.parts.layout.part_count; ++k)
+      files.push_back({r.part_files[size_t(k - 1)],
+                       io::binary_stl(r.cut.parts[size_t(k - 1)].mesh, "interlock part " + std::to_string(k))});
+    files.push_back({"assembly.json", assembly_document(r, options) + "\n"});
+    if (Status st = write_output_folder(options.output_dir, files, options.force); !st) return st.error();
+    r.written = true;
+    r.output_dir = options.output_dir;
+    done("write");
+  }
   r.peak_rss_kib = peak_rss_kib();
   return r;
+}
+
+std::string part_file_name(int rank, int part_count) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "part_%0*d.stl", part_count >= 100 ? 3 : 2, rank);
+  return buf;
+}
+
+Status make_geometry(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
+  const PartLayout& layout = r.parts.layout;
+  const double h = r.grid.voxel_size, c = options.solids.clearance_mm;
+  // 11. Clearance (paper step 4): half of it off every voxel face shared with another part,
+  //     none on the outer surface; the voxel solids reach past the surface elsewhere.
+  if (c > kClearanceWarnFraction * h)
+    r.warnings.push_back("the clearance (" + std::to_string(c) + " mm) is more than " +
+                         std::to_string(int(kClearanceWarnFraction * 100)) + "% of the voxel size (" +
+                         std::to_string(h) + " mm): parts lose much volume at their seams");
+  INTERLOCK_TRY(std::vector<PartSolid> solids, build_part_solids(r.grid, layout, options.solids));
+  r.mating_faces = 0;
+  for (CellIndex cell = 0; cell < CellIndex(layout.labels.size()); ++cell)
+    for (int d = 0; d < 6; d += 2) {
+      const CellIndex nb = layout.neighbour(cell, d);
+      r.mating_faces += nb >= 0 && layout.labels[size_t(cell)] > 0 && layout.labels[size_t(nb)] > 0 &&
+                        layout.labels[size_t(cell)] != layout.labels[size_t(nb)];
+    }
+  r.split_vertices = 0;
+  for (const PartSolid& s : solids) r.split_vertices += s.split_vertices;
+  if (done) done("clearance");
+
+  // 12. CSG: each solid intersected with the model, checked as its STL will hold it.
+  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg));
+  const std::array<int, 3> fit_voxels = full_build_volume(options.build_volume_mm, h);
+  for (int k = 1; k <= layout.part_count; ++k) {
+    const CutPart& part = r.cut.parts[size_t(k - 1)];
+    if (fit_voxels[0] > 0) {
+      std::array<double, 3> size{part.bbox.size().x, part.bbox.size().y, part.bbox.size().z};
+      std::array<double, 3> limit = options.build_volume_mm;
+      std::sort(size.begin(), size.end());
+      std::sort(limit.begin(), limit.end());
+      for (int a = 0; a < 3; ++a)
+        if (size[size_t(a)] > limit[size_t(a)] + 1e-6)
+          return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " (" + std::to_string(size[0]) +
+                                                            " x " + std::to_string(size[1]) + " x " + std::to_string(size[2]) +
+                                                            " mm) does not fit the build volume after CSG");
+    }
+    r.part_files.push_back(part_file_name(k, layout.part_count));
+  }
+  const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
+  if (c == 0 && std::abs(loss) > 1e-4 * r.cut.model_volume_mm3)
+    r.warnings.push_back("the parts' volumes differ from the model's by " +
+                         std::to_string(100 * loss / r.cut.model_volume_mm3) + "% without clearance");
+  if (r.cut.fallbacks > 0)
+    r.warnings.push_back(std::to_string(r.cut.fallbacks) + " parts needed a slower CSG method (epeck or nef)");
+  r.has_geometry = true;
+  if (done) done("csg");
+  return Ok{};
 }
 
 Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {

@@ -1,5 +1,6 @@
 #include <nlohmann/json.hpp>
 
+#include "interlock/assembly_file.h"
 #include "interlock/pipeline.h"
 #include "stages/report_json.h"
 
@@ -30,6 +31,13 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
                     {"removal_direction", d >= 0 ? nlohmann::ordered_json(direction_name(d)) : nullptr},
                     {"voxel_count", size[size_t(k)]},
                     {"internal_voxel_count", internal[size_t(k)]}});
+    if (r.has_geometry) {
+      const CutPart& cut = r.cut.parts[size_t(k - 1)];
+      list.back()["file"] = r.part_files[size_t(k - 1)];
+      list.back()["volume_mm3"] = cut.volume_mm3;
+      list.back()["bbox_mm"] = {{cut.bbox.min.x, cut.bbox.min.y, cut.bbox.min.z}, {cut.bbox.max.x, cut.bbox.max.y, cut.bbox.max.z}};
+      list.back()["csg"] = cut.method;
+    }
   }
   const AttachRejections& rej = r.attach.rejected;
   return {{"count", layout.part_count},
@@ -58,37 +66,110 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
           {"list", list}};
 }
 
+nlohmann::ordered_json options_object(const PipelineOptions& o) {
+  using nlohmann::ordered_json;
+  return {{"unit", unit_name(o.load.unit)},
+          {"scale", o.load.scale},
+          {"repair", o.load.repair},
+          {"resolution", o.grid.voxel_size_mm > 0 ? ordered_json(nullptr) : ordered_json(o.grid.resolution)},
+          {"voxel_size_mm", o.grid.voxel_size_mm > 0 ? ordered_json(o.grid.voxel_size_mm) : ordered_json(nullptr)},
+          {"subsamples", o.grid.subsamples_per_axis},
+          {"size_trials", o.grid.size_trials},
+          {"seed", o.grid.seed},
+          {"tiny_volume", o.grid.sample.tiny_volume},
+          {"internal_min_volume", o.classify.internal_min_volume},
+          {"tiny_contact", o.classify.tiny_contact},
+          {"deform", o.deform.enabled},
+          {"parts", o.extraction.parts},
+          {"group_size", o.extraction.group_size},
+          {"build_volume_mm", o.build_volume_mm},
+          {"time_limit_s", o.extraction.time_limit_s},
+          {"seams", o.seams.enabled},
+          {"clearance_mm", o.solids.clearance_mm},
+          {"csg", csg_method_name(o.csg)}};
+}
+
+nlohmann::ordered_json timings_object(const PipelineResult& r, bool zero) {
+  nlohmann::ordered_json timings = nlohmann::ordered_json::object();
+  double total = 0;
+  for (const StageTime& t : r.timings) {
+    timings[t.stage] = zero ? 0.0 : t.seconds;
+    total += t.seconds;
+  }
+  timings["total"] = zero ? 0.0 : total;
+  return timings;
+}
+
+nlohmann::ordered_json geometry_object(const PipelineResult& r) {
+  if (!r.has_geometry) return nullptr;
+  const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
+  return {{"model_volume_mm3", r.cut.model_volume_mm3},
+          {"parts_volume_mm3", r.cut.parts_volume_mm3},
+          {"clearance_loss_mm3", loss},
+          {"clearance_loss_fraction", r.cut.model_volume_mm3 > 0 ? loss / r.cut.model_volume_mm3 : 0.0},
+          {"mating_voxel_faces", r.mating_faces},
+          {"split_vertices", r.split_vertices},
+          {"csg_fallbacks", r.cut.fallbacks}};
+}
+
 }  // namespace
+
+std::string assembly_document(const PipelineResult& r, const PipelineOptions& o) {
+  using nlohmann::ordered_json;
+  AssemblyFile core;
+  core.layout = r.parts.layout;
+  core.group_size = o.extraction.group_size;
+  core.voxel_size_mm = r.grid.voxel_size;
+  core.build_volume_mm = o.build_volume_mm;
+  core.part_files = r.part_files;
+  const ordered_json base = ordered_json::parse(assembly_json(core, {r.grid.origin.x, r.grid.origin.y, r.grid.origin.z}));
+  ordered_json parts = ordered_json::array();
+  std::vector<int64_t> voxels(size_t(core.layout.part_count) + 1, 0);
+  for (PartId l : core.layout.labels) ++voxels[size_t(l)];
+  for (int k = 1; k <= core.layout.part_count; ++k) {
+    ordered_json p = base["parts"][size_t(k - 1)];
+    p["voxel_count"] = voxels[size_t(k)];
+    if (r.has_geometry) {
+      const CutPart& cut = r.cut.parts[size_t(k - 1)];
+      p["volume_mm3"] = cut.volume_mm3;
+      p["bbox_mm"] = {{cut.bbox.min.x, cut.bbox.min.y, cut.bbox.min.z}, {cut.bbox.max.x, cut.bbox.max.y, cut.bbox.max.z}};
+      p["triangles"] = cut.mesh.triangles.size();
+      p["csg"] = cut.method;
+    }
+    parts.push_back(p);
+  }
+  ordered_json j;
+  j["format"] = base["format"];
+  j["version"] = base["version"];
+  j["input"] = {{"path", r.input.path}, {"sha256", r.input_sha256}, {"unit", unit_name(o.load.unit)}, {"scale", o.load.scale}};
+  j["build_volume_mm"] = base["build_volume_mm"];
+  j["grid"] = base["grid"];
+  j["labels"] = base["labels"];
+  j["solid"] = base["solid"];
+  j["parts"] = parts;
+  j["group_size"] = base["group_size"];
+  j["clearance_mm"] = o.solids.clearance_mm;
+  j["seed"] = o.grid.seed;
+  j["options"] = options_object(o);
+  j["verified"] = r.verification.ok;
+  j["geometry"] = geometry_object(r);
+  j["timings_s"] = timings_object(r, o.reproducible);
+  // One top-level field per line, each value compact: diffable, and the labels stay short.
+  std::string text = "{\n";
+  size_t i = 0;
+  for (auto it = j.begin(); it != j.end(); ++it, ++i)
+    text += " " + ordered_json(it.key()).dump() + ": " + it.value().dump() + (i + 1 < j.size() ? ",\n" : "\n");
+  return text + "}";
+}
 
 std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions& o) {
   using nlohmann::ordered_json;
   const DeformReport& d = r.deformation;
-  ordered_json timings = ordered_json::object();
-  double total = 0;
-  for (const StageTime& t : r.timings) {
-    timings[t.stage] = t.seconds;
-    total += t.seconds;
-  }
-  timings["total"] = total;
   ordered_json j = {
       {"format", "interlock-report"},
       {"version", 1},
       {"input", mesh_report_object(r.input)},
-      {"options",
-       {{"resolution", o.grid.voxel_size_mm > 0 ? ordered_json(nullptr) : ordered_json(o.grid.resolution)},
-        {"voxel_size_mm", o.grid.voxel_size_mm > 0 ? ordered_json(o.grid.voxel_size_mm) : ordered_json(nullptr)},
-        {"subsamples", o.grid.subsamples_per_axis},
-        {"size_trials", o.grid.size_trials},
-        {"seed", o.grid.seed},
-        {"tiny_volume", o.grid.sample.tiny_volume},
-        {"internal_min_volume", o.classify.internal_min_volume},
-        {"tiny_contact", o.classify.tiny_contact},
-        {"deform", o.deform.enabled},
-        {"parts", o.extraction.parts},
-        {"group_size", o.extraction.group_size},
-        {"build_volume_mm", o.build_volume_mm},
-        {"time_limit_s", o.extraction.time_limit_s},
-        {"seams", o.seams.enabled}}},
+      {"options", options_object(o)},
       {"grid",
        {{"origin_mm", {r.grid.origin.x, r.grid.origin.y, r.grid.origin.z}},
         {"voxel_size_mm", r.grid.voxel_size},
@@ -115,7 +196,9 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"max_displacement_mm", d.max_displacement_mm},
         {"max_displacement_voxels", d.max_displacement_voxels}}},
       {"parts", parts_object(r)},
-      {"timings_s", timings},
+      {"geometry", geometry_object(r)},
+      {"output", o.output_dir.empty() || !r.written ? ordered_json(nullptr) : ordered_json(o.output_dir)},
+      {"timings_s", timings_object(r, false)},
       {"peak_rss_kib", r.peak_rss_kib},
       {"warnings", r.warnings},
   };

@@ -22,7 +22,9 @@ add_executable(interlock_unit_tests
   unit/verify_interlocking_test.cpp
   unit/extract_parts_test.cpp
   unit/attach_boundary_test.cpp
-  unit/refine_seams_test.cpp)
+  unit/refine_seams_test.cpp
+  unit/part_solids_test.cpp
+  unit/output_test.cpp)
 target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support interlock_cgal GTest::gtest_main)
 interlock_target_flags(interlock_unit_tests)
 gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -35,6 +37,7 @@ add_executable(interlock_data_tests
   data/saliency_models_test.cpp
   data/extract_models_test.cpp
   data/attach_models_test.cpp
+  data/pipeline_models_test.cpp
   cli/cli_test.cpp)
 target_link_libraries(interlock_data_tests PRIVATE interlock_test_support interlock_cli interlock_cgal nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(interlock_data_tests interlock)

@@ -2,8 +2,8 @@
 //
 //   load -> choose voxel size -> sample -> deform -> classify, shape graph -> saliency and
 //   saliency graph -> extract interlocking parts on the internal voxels -> attach the
-//   boundary voxels (Algorithm 1) -> seams off salient regions -> verify -> (clearance -> CSG
-//   -> write: later)
+//   boundary voxels (Algorithm 1) -> seams off salient regions -> verify -> clearance and
+//   part solids -> CSG with the model -> write the output folder
 //
 // Stages never print; the caller gets a StageEvent after each stage (for progress) and the
 // PipelineResult at the end.
@@ -16,10 +16,12 @@
 #include "interlock/attach_boundary.h"
 #include "interlock/choose_grid.h"
 #include "interlock/classify_voxels.h"
+#include "interlock/cut_parts.h"
 #include "interlock/deform_fragments.h"
 #include "interlock/extract_parts.h"
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_saliency.h"
+#include "interlock/part_solids.h"
 #include "interlock/refine_seams.h"
 #include "interlock/saliency_graph.h"
 #include "interlock/verify_interlocking.h"
@@ -37,7 +39,13 @@ struct PipelineOptions {
   ExtractOptions extraction;  ///< parts, group size, time limit (seed: grid.seed; build volume: below)
   std::array<double, 3> build_volume_mm{0, 0, 0};  ///< the printer's, any orientation; 0 = none
   SeamOptions seams;
+  SolidOptions solids;               ///< clearance
+  CsgMethod csg = CsgMethod::Auto;
+  std::string output_dir;            ///< -o: where the parts and assembly.json go; empty = write nothing
+  bool force = false;                ///< replace an existing output folder (after success)
+  bool reproducible = false;         ///< timings in assembly.json written as 0 (byte-identical folders)
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
+  bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
 };
 
@@ -79,6 +87,15 @@ struct PipelineResult {
   SeamReport seams;
   int attach_tries = 0;         ///< sets of parts made until every boundary voxel was placed
   VerifyReport verification;  ///< the independent check of the layout the run keeps
+  // Geometry (absent with stop_before_csg).
+  bool has_geometry = false;
+  CutReport cut;               ///< one checked mesh per part, index k-1
+  int64_t mating_faces = 0;    ///< voxel faces shared by two parts (where the clearance goes)
+  int64_t split_vertices = 0;  ///< diagonal contacts split in the part solids
+  std::string input_sha256;
+  std::vector<std::string> part_files;  ///< names in the output folder, index k-1
+  bool written = false;        ///< the output folder was written
+  std::string output_dir;      ///< where
 };
 
 using StageCallback = std::function<void(const StageTime&)>;
@@ -90,8 +107,17 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
 /// verification; `done` is called after each stage. Fails like run_pipeline.
 Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done = {});
 
+/// Stages 11-12 on a result with parts: clearance, part solids, CSG, the checks (every
+/// part clean, within the build volume). Fails like run_pipeline.
+Status make_geometry(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done = {});
+
 /// The run report as JSON (what `interlock --json` prints).
 std::string pipeline_report_json(const PipelineResult& result, const PipelineOptions& options);
+/// The output folder's assembly.json (assembly_file.h's core plus provenance, per-part
+/// geometry, options, timings).
+std::string assembly_document(const PipelineResult& result, const PipelineOptions& options);
+/// "part_01.stl" ... (three digits from 100 parts on).
+std::string part_file_name(int rank, int part_count);
 
 /// Voxels along each axis a part made of internal voxels may span: the build volume in
 /// voxels less kBoundaryMarginVoxels (room for the boundary voxels attached later); all 0

@@ -7,6 +7,7 @@ const char* help_text() {
     interlock - split a 3D model into parts that hold together by interlocking
 
 SYNOPSIS
+    interlock INPUT -o DIR [options]
     interlock INPUT [options]
     interlock --check INPUT [--json] [options]
     interlock verify DIR [--json]
@@ -94,6 +95,36 @@ OPTIONS
         A voxel face whose contact area is in (0, F] is tiny: such a voxel is not internal.
         Default: 0.05 (the paper's bound of a weak connection).
 
+  Output
+    -o, --output DIR
+        Write the parts there: part_01.stl, part_02.stl, ... (binary STL in mm, in
+        assembled position, numbered in disassembly order: part_01 is the key) and
+        assembly.json (the voxel layout, removal directions, per-part volume and bounding
+        box, the input's SHA-256, every option, timings). The folder is written under a
+        temporary name and renamed when complete: a failed run leaves nothing behind.
+        Without -o the whole run is made and checked, and nothing is written.
+
+    --force
+        Replace DIR if it exists (only after the new folder is complete).
+
+    --reproducible
+        Write 0 for the timings in assembly.json, so that the same input, options and
+        seed give byte-identical output folders (the STL files always are).
+
+    --clearance MM
+        The total gap between two mating faces. Each part gives up half of it on every
+        face it shares with another part (and along edges where parts meet), never on the
+        model's outer surface. Default: 0.2 (the middle of the FDM sliding-fit range).
+        Must be below half a voxel; above 10% of a voxel it warns.
+
+    --csg METHOD
+        How each part's voxel solid is intersected with the model: auto (default: CGAL
+        corefinement with the Epick kernel, then Epeck, then Nef polyhedra for a part whose
+        result is not clean), epick, epeck or nef (only that method). Every result is
+        rounded to float32 as STL stores it and must be closed, 2-manifold, free of
+        self-intersections and degenerate faces, one piece, of positive volume; otherwise
+        the run fails with exit status 3.
+
   Interlocking parts (paper section 5, after Song, Fu, Cohen-Or 2012)
     --parts N
         Number of parts. 2 to 1000. Default: 6. The parts are made from the internal voxels
@@ -149,6 +180,7 @@ EXIT STATUS
     5   internal error (a bug; please report it)
 
 EXAMPLES
+    interlock model.stl --parts 8 --build-volume 250x210x220 -o out/
     interlock model.stl --resolution 11 --parts 8 --dump-dir dump/
     interlock bunny.obj --resolution 12 --parts 12 --build-volume 180x180x180
     interlock --check model.stl

@@ -16,6 +16,7 @@ struct Parser {
   bool no_deform = false;
   bool no_seams = false;
   std::string build_volume;
+  std::string csg = "auto";
 
   Parser() {
     app.set_help_flag();  // our own --help text, see help_text.cpp
@@ -43,6 +44,11 @@ struct Parser {
     app.add_option("--build-volume", build_volume);
     app.add_option("--time-limit", p.extraction.time_limit_s);
     app.add_flag("--no-seams", no_seams);
+    app.add_option("--clearance", p.solids.clearance_mm);
+    app.add_option("--csg", csg);
+    app.add_option("-o,--output", p.output_dir);
+    app.add_flag("--force", p.force);
+    app.add_flag("--reproducible", p.reproducible);
     app.add_option("--dump-dir", p.dump_dir);
     app.add_option("input", p.input);
   }
@@ -115,6 +121,9 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
     if (!v) return bad("--build-volume must be XxYxZ in mm, e.g. 250x210x220 (got '" + p.build_volume + "')");
     po.build_volume_mm = *v;
   }
+  if (!std::isfinite(po.solids.clearance_mm) || po.solids.clearance_mm < 0)
+    return bad("--clearance must be a number of mm, 0 or more");
+  if (!parse_csg_method(p.csg, po.csg)) return bad("--csg must be one of auto, epick, epeck, nef (got '" + p.csg + "')");
   if (po.input.empty()) return bad("no input file given (see --help)");
   return opts;
 }

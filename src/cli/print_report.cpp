@@ -76,6 +76,24 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
     }
     out << "\n";
   }
+  if (r.has_geometry) {
+    const CutReport& c = r.cut;
+    const double loss = c.model_volume_mm3 - c.parts_volume_mm3;
+    out << "geometry     model " << fixed(c.model_volume_mm3) << " mm^3, parts " << fixed(c.parts_volume_mm3)
+        << " mm^3 (clearance takes " << fixed(loss) << " mm^3, " << fixed(100 * loss / c.model_volume_mm3) << "%); "
+        << r.mating_faces << " mating voxel faces\n";
+    for (int k = 1; k <= r.parts.layout.part_count; ++k) {
+      const CutPart& p = c.parts[size_t(k - 1)];
+      const Vec3 s = p.bbox.size();
+      const int dir = r.parts.layout.directions[size_t(k - 1)];
+      out << "  " << r.part_files[size_t(k - 1)] << "  " << fixed(p.volume_mm3, 1) << " mm^3, " << fixed(s.x, 1) << " x "
+          << fixed(s.y, 1) << " x " << fixed(s.z, 1) << " mm, " << p.mesh.triangles.size() << " triangles, "
+          << (dir >= 0 ? std::string("removed along ") + direction_name(dir) : std::string("the base, stays last")) << " ("
+          << p.method << ")\n";
+    }
+    if (r.written) out << "written      " << r.part_files.size() << " STL files and assembly.json in " << r.output_dir << "\n";
+    else out << "written      nothing (no -o DIR given)\n";
+  }
   out << "time        ";
   double total = 0;
   for (const StageTime& t : r.timings) {

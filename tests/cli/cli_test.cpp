@@ -152,6 +152,67 @@ TEST(Cli, PartOptionsAreChecked) {
   }
 }
 
+TEST(Cli, OutputFolderIsWrittenWholeOrNotAtAll) {
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  const std::vector<std::string> base = {d.file("t.stl"), "--resolution", "16", "--seed", "3"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return run_interlock(a);
+  };
+  test::CommandResult r = with({"-o", d.file("out"), "--parts", "4"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"part_01.stl", "part_04.stl", "assembly.json"})
+    EXPECT_TRUE(std::filesystem::exists(d.file(std::string("out/") + f))) << f;
+  EXPECT_NE(r.out.find("part_01.stl"), std::string::npos) << r.out;
+  EXPECT_EQ(run_interlock({"verify", d.file("out")}).exit_code, 0);
+  const auto j = nlohmann::json::parse(std::ifstream(d.file("out/assembly.json")));
+  EXPECT_EQ(j["parts"].size(), 4u);
+  EXPECT_EQ(j["clearance_mm"], 0.2);
+  EXPECT_EQ(j["input"]["sha256"].get<std::string>().size(), 64u);
+  EXPECT_GT(j["parts"][0]["volume_mm3"].get<double>(), 0);
+  EXPECT_GT(j["timings_s"]["csg"].get<double>(), 0);
+  // An existing folder is kept unless --force; with --force it is replaced.
+  test::write_text(d.file("out/mine.txt"), "keep");
+  r = with({"-o", d.file("out"), "--parts", "4"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d.file("out/mine.txt")));
+  // A run that fails leaves the old folder as it was, even with --force, and no temporary.
+  r = with({"-o", d.file("out"), "--force", "--parts", "30", "--time-limit", "1"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(d.file("out/mine.txt")));
+  r = with({"-o", d.file("out"), "--force", "--parts", "4"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d.file("out/mine.txt")));
+  EXPECT_TRUE(std::filesystem::exists(d.file("out/part_04.stl")));
+  // A failed run into a new folder creates nothing.
+  r = with({"-o", d.file("new"), "--parts", "30", "--time-limit", "1"});
+  EXPECT_EQ(r.exit_code, 3);
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(d.path())) entries += e.path().filename() != "t.stl";
+  EXPECT_EQ(entries, 1);  // only "out"
+}
+
+TEST(Cli, GeometryOptionsAreChecked) {
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  test::CommandResult r = run_interlock({d.file("t.stl"), "--csg", "magic"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--csg"), std::string::npos) << r.err;
+  r = run_interlock({d.file("t.stl"), "--clearance", "-1"});
+  EXPECT_EQ(r.exit_code, 1);
+  // A 104 mm torus at 16 voxels: h = 6.5 mm; a 4 mm clearance is more than half of it.
+  r = run_interlock({d.file("t.stl"), "--resolution", "16", "--clearance", "4"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("half the voxel size"), std::string::npos) << r.err;
+  // 1 mm is allowed but warned about (over 10% of a voxel).
+  r = run_interlock({d.file("t.stl"), "--resolution", "16", "--parts", "4", "--clearance", "1"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("clearance"), std::string::npos) << r.err;
+}
+
 TEST(Cli, NoSolutionExitsWith3AndAHint) {
   test::TempDir d;
   test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));

@@ -80,6 +80,7 @@ TEST(AttachModels, DuckFitsABuildVolumeBelowItsSize) {
   p.grid.resolution = 11;
   p.extraction.parts = 6;
   p.build_volume_mm = {1.8, 1.8, 1.8};
+  p.stop_before_csg = true;  // the model is 2 mm: no room for a 0.2 mm clearance
   auto r = run_pipeline(p);
   ASSERT_TRUE(r) << r.error().message;
   const Vec3 size = r.value().input.bbox_mm.size();

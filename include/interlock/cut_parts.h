@@ -1,0 +1,50 @@
+// cut_parts.h — stage 11: each part's solid intersected with the (deformed) model (CSG).
+//
+// Method "auto": CGAL corefinement with the Epick kernel and throw_on_self_intersection;
+// a part whose result fails the checks is cut again with Epeck, then with Nef polyhedra.
+// "nef" uses only Nef (the design card's path, for comparison); "epick" / "epeck" only that
+// kernel. Parts are cut in parallel. Every result is rounded to float32 and welded (exactly
+// what its STL file will hold) and then checked: closed, 2-manifold, consistently oriented,
+// no degenerate or self-intersecting faces, one component, positive volume.
+// Fails: ErrorCode::Internal naming the part and its defect when no method gives a clean
+// result for it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "interlock/mesh.h"
+#include "interlock/part_solids.h"
+#include "interlock/result.h"
+
+namespace interlock {
+
+enum class CsgMethod { Auto, Epick, Epeck, Nef };
+const char* csg_method_name(CsgMethod m);
+/// "auto", "epick", "epeck", "nef"; false when unknown.
+bool parse_csg_method(const std::string& name, CsgMethod& out);
+
+struct CutPart {
+  TriMesh mesh;          ///< float32-exact coordinates, welded, checked
+  double volume_mm3 = 0;
+  Box3 bbox;
+  std::string method;    ///< what produced it: "epick", "epeck" or "nef"
+};
+
+struct CutReport {
+  std::vector<CutPart> parts;  ///< index k-1 for part k
+  double model_volume_mm3 = 0;
+  double parts_volume_mm3 = 0;  ///< their sum (the model less the clearance)
+  int fallbacks = 0;            ///< parts that needed a method after the first
+};
+
+/// What is wrong with a part mesh as a printable solid; empty when nothing.
+std::string part_mesh_defect(const TriMesh& mesh);
+
+/// Rounds every coordinate to float32 and merges vertices that then coincide; drops faces
+/// that lose a corner in the merge.
+TriMesh round_to_float(const TriMesh& mesh);
+
+Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& solids, CsgMethod method);
+
+}  // namespace interlock

@@ -1,0 +1,23 @@
+// csg.h — CGAL-free interface to the Boolean intersection of closed solids (CGAL 5.5):
+// corefinement with either kernel (csg_corefine.cpp) and Nef polyhedra (csg_nef.cpp).
+// Callers see interlock types only; the results are not checked here (the cut stage does).
+#pragma once
+
+#include <vector>
+
+#include "interlock/mesh.h"
+#include "interlock/result.h"
+
+namespace interlock::cgal {
+
+/// model ∩ solid by PMP::corefine_and_compute_intersection with throw_on_self_intersection.
+/// `exact` selects Epeck (results rounded to double) instead of Epick. Fails with
+/// ErrorCode::Internal naming the reason: an input self-intersects near the cut, or the
+/// result would not be a 2-manifold (CGAL 5.5 returns false then).
+Result<TriMesh> corefine_intersection(const TriMesh& model, const TriMesh& solid, bool exact);
+
+/// model ∩ solid for every solid with Nef_polyhedron_3<Epeck> (the model's Nef built once),
+/// triangulated and rounded to double. One result per solid, in order.
+std::vector<Result<TriMesh>> nef_intersections(const TriMesh& model, const std::vector<const TriMesh*>& solids);
+
+}  // namespace interlock::cgal

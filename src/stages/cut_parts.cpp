@@ -1,0 +1,133 @@
+// cut_parts.cpp — CSG of every part with the model, with fallbacks and checks.
+#include "interlock/cut_parts.h"
+
+#include <map>
+
+#include "cgal/csg.h"
+#include "cgal/surface_ops.h"
+#include "detail/mesh_topology.h"
+#include "interlock/parallel.h"
+
+namespace interlock {
+
+const char* csg_method_name(CsgMethod m) {
+  switch (m) {
+    case CsgMethod::Auto: return "auto";
+    case CsgMethod::Epick: return "epick";
+    case CsgMethod::Epeck: return "epeck";
+    case CsgMethod::Nef: return "nef";
+  }
+  return "?";
+}
+
+bool parse_csg_method(const std::string& name, CsgMethod& out) {
+  for (CsgMethod m : {CsgMethod::Auto, CsgMethod::Epick, CsgMethod::Epeck, CsgMethod::Nef})
+    if (name == csg_method_name(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+TriMesh round_to_float(const TriMesh& mesh) {
+  TriMesh out;
+  std::map<std::array<float, 3>, int32_t> index;
+  std::vector<int32_t> remap(mesh.vertices.size());
+  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const Vec3& p = mesh.vertices[v];
+    const std::array<float, 3> key{float(p.x), float(p.y), float(p.z)};
+    auto [it, inserted] = index.emplace(key, int32_t(out.vertices.size()));
+    if (inserted) out.vertices.push_back({double(key[0]), double(key[1]), double(key[2])});
+    remap[v] = it->second;
+  }
+  for (const auto& t : mesh.triangles) {
+    const std::array<int32_t, 3> r{remap[size_t(t[0])], remap[size_t(t[1])], remap[size_t(t[2])]};
+    if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) out.triangles.push_back(r);
+  }
+  return out;
+}
+
+std::string part_mesh_defect(const TriMesh& mesh) {
+  if (mesh.triangles.empty()) return "empty (the part does not meet the model)";
+  const detail::Topology t = detail::analyze_topology(mesh);
+  if (t.degenerate_faces) return std::to_string(t.degenerate_faces) + " degenerate faces";
+  if (t.boundary_edges) return "not closed (" + std::to_string(t.boundary_edges) + " boundary edges)";
+  if (t.nonmanifold_edges || t.nonmanifold_vertices)
+    return "not 2-manifold (" + std::to_string(t.nonmanifold_edges) + " edges, " +
+           std::to_string(t.nonmanifold_vertices) + " vertices)";
+  if (t.inconsistent_edges) return "inconsistently oriented";
+  if (t.components != 1) return std::to_string(t.components) + " components";
+  if (!(signed_volume(mesh) > 0)) return "non-positive volume";
+  if (cgal::does_self_intersect(mesh)) return "self-intersecting";
+  return {};
+}
+
+namespace {
+
+/// The checked, float-rounded result of one method; the defect as the error otherwise.
+Result<TriMesh> checked(Result<TriMesh> cut) {
+  if (!cut) return cut.error();
+  TriMesh rounded = round_to_float(cut.value());
+  const std::string defect = part_mesh_defect(rounded);
+  if (!defect.empty()) return make_error(ErrorCode::Internal, defect);
+  return rounded;
+}
+
+}  // namespace
+
+Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& solids, CsgMethod method) {
+  const size_t n = solids.size();
+  std::vector<Result<TriMesh>> results(n, make_error(ErrorCode::Internal, "not cut"));
+  std::vector<std::string> methods(n), failures(n);
+  if (method != CsgMethod::Nef) {
+    parallel_for(n, [&](size_t i) {
+      const bool exact_first = method == CsgMethod::Epeck;
+      for (int attempt = 0; attempt < 2; ++attempt) {
+        const bool exact = attempt == 0 ? exact_first : true;
+        if (attempt == 1 && method != CsgMethod::Auto) break;
+        results[i] = checked(cgal::corefine_intersection(model, solids[i].mesh, exact));
+        if (results[i]) {
+          methods[i] = exact ? "epeck" : "epick";
+          break;
+        }
+        failures[i] += std::string(failures[i].empty() ? "" : "; ") + (exact ? "epeck: " : "epick: ") +
+                       results[i].error().message;
+      }
+    });
+  }
+  // Nef for everything still without a clean result (sequential: one exact model Nef).
+  std::vector<const TriMesh*> left;
+  std::vector<size_t> left_index;
+  if (method == CsgMethod::Auto || method == CsgMethod::Nef)
+    for (size_t i = 0; i < n; ++i)
+      if (!results[i]) {
+        left.push_back(&solids[i].mesh);
+        left_index.push_back(i);
+      }
+  if (!left.empty()) {
+    std::vector<Result<TriMesh>> nef = cgal::nef_intersections(model, left);
+    for (size_t j = 0; j < left.size(); ++j) {
+      const size_t i = left_index[j];
+      results[i] = checked(std::move(nef[j]));
+      if (results[i]) methods[i] = "nef";
+      else failures[i] += std::string(failures[i].empty() ? "" : "; ") + "nef: " + results[i].error().message;
+    }
+  }
+  CutReport report;
+  report.model_volume_mm3 = signed_volume(model);
+  for (size_t i = 0; i < n; ++i) {
+    if (!results[i])
+      return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(i + 1) + ": no clean CSG result (" + failures[i] + ")");
+    CutPart part;
+    part.mesh = std::move(results[i].value());
+    part.volume_mm3 = signed_volume(part.mesh);
+    part.bbox = bounding_box(part.mesh.vertices);
+    part.method = methods[i];
+    report.parts_volume_mm3 += part.volume_mm3;
+    report.fallbacks += !failures[i].empty();
+    report.parts.push_back(std::move(part));
+  }
+  return report;
+}
+
+}  // namespace interlock

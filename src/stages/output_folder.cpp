@@ -1,0 +1,77 @@
+// output_folder.cpp — temporary sibling folder, then rename.
+#include "interlock/output_folder.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace interlock {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path clean(const std::string& dir) {
+  fs::path p = fs::path(dir).lexically_normal();
+  if (!p.empty() && p.filename().empty()) p = p.parent_path();  // "out/" -> "out"
+  return p;
+}
+
+}  // namespace
+
+Status check_output_folder(const std::string& dir, const bool force) {
+  const fs::path p = clean(dir);
+  std::error_code ec;
+  if (p.empty()) return make_error(ErrorCode::InvalidArgument, "-o needs a folder name");
+  if (fs::exists(p, ec) && !force)
+    return make_error(ErrorCode::InvalidArgument,
+                      p.string() + " already exists; use --force to replace it (only after a successful run)");
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+    return make_error(ErrorCode::OutputFailure, p.string() + " exists and is not a folder");
+  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec))
+    return make_error(ErrorCode::OutputFailure, "cannot write " + p.string() + ": " + parent.string() + " is not a folder");
+  return Ok{};
+}
+
+Status write_output_folder(const std::string& dir, const std::vector<OutputFile>& files, const bool force) {
+  if (Status st = check_output_folder(dir, force); !st) return st;
+  const fs::path target = clean(dir);
+  const std::string suffix = ".interlock-tmp-" + std::to_string(::getpid());
+  const fs::path tmp = target.string() + suffix;
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  auto fail = [&](const std::string& what) {
+    std::error_code ignored;
+    fs::remove_all(tmp, ignored);
+    return make_error(ErrorCode::OutputFailure, "cannot write " + target.string() + ": " + what);
+  };
+  if (!fs::create_directory(tmp, ec)) return fail("cannot create " + tmp.string() + (ec ? ": " + ec.message() : ""));
+  for (const OutputFile& f : files) {
+    const fs::path path = tmp / f.name;
+    if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(f.bytes.data(), std::streamsize(f.bytes.size()));
+    out.close();
+    if (!out) return fail("writing " + f.name + " failed (disk full?)");
+  }
+  if (fs::exists(target, ec)) {
+    const fs::path old = target.string() + ".interlock-old-" + std::to_string(::getpid());
+    fs::remove_all(old, ec);
+    fs::rename(target, old, ec);
+    if (ec) return fail("cannot move the old folder aside: " + ec.message());
+    fs::rename(tmp, target, ec);
+    if (ec) {
+      std::error_code ignored;
+      fs::rename(old, target, ignored);
+      return fail("cannot rename the new folder into place: " + ec.message());
+    }
+    fs::remove_all(old, ec);
+    return Ok{};
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) return fail("cannot rename the new folder into place: " + ec.message());
+  return Ok{};
+}
+
+}  // namespace interlock

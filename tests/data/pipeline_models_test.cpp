@@ -1,0 +1,140 @@
+// End to end on the small shared models at the Table 1 settings, with a build volume that
+// forces the split (a cube of 0.95 x the model's longest side, the model scaled to 200 mm):
+// the output folder verifies, every STL re-read from disk is a clean closed 2-manifold in
+// one piece that fits the build volume, the part volumes add up, and the same seed gives
+// the same bytes. The larger models run in scripts/bench.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "interlock/assembly_file.h"
+#include "interlock/load_mesh.h"
+#include "interlock/pipeline.h"
+#include "interlock/verify_interlocking.h"
+#include "support/fixtures.h"
+
+namespace interlock {
+namespace {
+
+struct EndToEndCase {
+  const char* file;
+  int resolution;
+  int parts;
+};
+
+void PrintTo(const EndToEndCase& c, std::ostream* os) { *os << c.file; }
+
+constexpr EndToEndCase kSmallModels[] = {{"duck.obj", 11, 6}, {"max_planck.obj", 11, 10}, {"vase.obj", 12, 6}};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+PipelineOptions options_for(const std::string& path, const EndToEndCase& c) {
+  PipelineOptions p;
+  p.input = path;
+  LoadOptions probe;
+  auto check = check_mesh_file(path, probe);
+  EXPECT_TRUE(check.report.valid) << check.report.verdict;
+  const Vec3 s = check.report.bbox_mm.size();
+  p.load.scale = 200.0 / std::max({s.x, s.y, s.z});
+  p.grid.resolution = c.resolution;
+  p.extraction.parts = c.parts;
+  p.build_volume_mm = {190, 190, 190};
+  return p;
+}
+
+class EndToEnd : public ::testing::TestWithParam<EndToEndCase> {};
+
+TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  test::TempDir tmp;
+  PipelineOptions p = options_for(dir + "/models/" + GetParam().file, GetParam());
+  p.output_dir = tmp.file("out");
+  auto run = run_pipeline(p);
+  ASSERT_TRUE(run) << run.error().message;
+  const PipelineResult& r = run.value();
+
+  // The folder: the verifier passes on what was written.
+  auto assembly = read_assembly(p.output_dir);
+  ASSERT_TRUE(assembly) << assembly.error().message;
+  VerifyOptions v;
+  v.group_size = assembly.value().group_size;
+  v.build_volume = full_build_volume(assembly.value().build_volume_mm, assembly.value().voxel_size_mm);
+  const VerifyReport verified = verify_interlocking(assembly.value().layout, v);
+  ASSERT_TRUE(verified.ok) << verified.failures[0].message;
+  ASSERT_EQ(int(assembly.value().part_files.size()), GetParam().parts);
+
+  // Each STL, as a slicer would read it: closed, manifold, no self-intersection, one piece,
+  // within the build volume in some axis order.
+  double sum = 0;
+  for (const std::string& f : assembly.value().part_files) {
+    LoadOptions strict;
+    strict.repair = false;
+    auto part = load_mesh(p.output_dir + "/" + f, strict);
+    ASSERT_TRUE(part) << f << ": " << part.error().message;
+    EXPECT_EQ(part.value().report.verdict, "ok") << f;
+    EXPECT_EQ(part.value().report.components, 1) << f;
+    const Vec3 s = part.value().report.bbox_mm.size();
+    std::array<double, 3> size{s.x, s.y, s.z};
+    std::sort(size.begin(), size.end());
+    EXPECT_LE(size[2], 190.0) << f;
+    sum += part.value().report.volume_mm3;
+  }
+  // Volumes: the parts hold the model less the clearance, and the clearance takes no more
+  // than a 0.2 mm slab per mating voxel face (plus edge notches: one more face's worth).
+  const double model = r.cut.model_volume_mm3, h = r.grid.voxel_size;
+  EXPECT_NEAR(sum, r.cut.parts_volume_mm3, 1e-4 * model);
+  EXPECT_LT(sum, model);
+  EXPECT_LT(model - sum, 2.0 * double(r.mating_faces) * h * h * 0.2) << "clearance loss too large";
+  EXPECT_GT(model - sum, 0.25 * double(r.mating_faces) * h * h * 0.2) << "clearance missing";
+}
+
+TEST_P(EndToEnd, WithoutClearanceThePartsAddUpToTheModel) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions p = options_for(dir + "/models/" + GetParam().file, GetParam());
+  p.solids.clearance_mm = 0;
+  auto run = run_pipeline(p);
+  ASSERT_TRUE(run) << run.error().message;
+  const CutReport& cut = run.value().cut;
+  EXPECT_LT(std::abs(cut.model_volume_mm3 - cut.parts_volume_mm3), 1e-4 * cut.model_volume_mm3)
+      << cut.model_volume_mm3 << " vs " << cut.parts_volume_mm3;
+}
+
+INSTANTIATE_TEST_SUITE_P(SmallModels, EndToEnd, ::testing::ValuesIn(kSmallModels),
+                         [](const auto& info) {
+                           std::string n = info.param.file;
+                           std::replace(n.begin(), n.end(), '.', '_');
+                           return n;
+                         });
+
+TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  test::TempDir tmp;
+  PipelineOptions p = options_for(dir + "/models/duck.obj", kSmallModels[0]);
+  p.reproducible = true;
+  for (const char* out : {"a", "b"}) {
+    p.output_dir = tmp.file(out);
+    auto run = run_pipeline(p);
+    ASSERT_TRUE(run) << run.error().message;
+  }
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(tmp.file("a"))) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(names.size(), 7u);  // six parts and assembly.json
+  for (const std::string& n : names) {
+    ASSERT_TRUE(std::filesystem::exists(tmp.file("b/" + n))) << n;
+    EXPECT_TRUE(slurp(tmp.file("a/" + n)) == slurp(tmp.file("b/" + n))) << n << " differs";
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(tmp.file("b")), std::filesystem::directory_iterator()), 7);
+}
+
+}  // namespace
+}  // namespace interlock

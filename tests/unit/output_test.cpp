@@ -1,0 +1,58 @@
+// The output writers: SHA-256 against the FIPS 180-4 examples, binary STL read back by our
+// own loader, and the output folder's all-or-nothing rename.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "detail/sha256.h"
+#include "interlock/load_mesh.h"
+#include "interlock/output_folder.h"
+#include "io/write_stl.h"
+#include "support/fixtures.h"
+
+namespace interlock {
+namespace {
+
+TEST(Sha256, MatchesTheStandardExamples) {
+  EXPECT_EQ(detail::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(detail::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(detail::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(detail::sha256_hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(BinaryStl, ReadsBackAsTheSameSolid) {
+  test::TempDir d;
+  const TriMesh box = test::checked_solid(test::make_box({1, 2, 3}, {4, 6, 8}));
+  const std::string bytes = io::binary_stl(box, "interlock test");
+  ASSERT_EQ(bytes.size(), 84u + 50u * 12u);
+  EXPECT_EQ(bytes.substr(0, 14), "interlock test");
+  {
+    std::ofstream out(d.file("box.stl"), std::ios::binary);
+    out << bytes;
+  }
+  auto back = load_mesh(d.file("box.stl"), LoadOptions{});
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back.value().report.verdict, "ok");
+  EXPECT_EQ(back.value().report.vertices, 8);
+  EXPECT_DOUBLE_EQ(back.value().report.volume_mm3, 60.0);
+}
+
+TEST(OutputFolder, ReplacesOnlyWithForceAndLeavesNoTemporary) {
+  test::TempDir d;
+  const std::string out = d.file("out");
+  ASSERT_TRUE(write_output_folder(out, {{"a.txt", "1"}}, false));
+  EXPECT_FALSE(write_output_folder(out, {{"a.txt", "2"}}, false));
+  ASSERT_TRUE(write_output_folder(out + "/", {{"b.txt", "3"}}, true));
+  EXPECT_FALSE(std::filesystem::exists(out + "/a.txt"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/b.txt"));
+  EXPECT_FALSE(write_output_folder(d.file("missing/parent/out"), {{"a.txt", "1"}}, false));
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(d.path())) entries += bool(e.path().filename() == "out") ? 0 : 1;
+  EXPECT_EQ(entries, 0);
+}
+
+}  // namespace
+}  // namespace interlock
