@@ -3,6 +3,10 @@ add_library(interlock_cgal STATIC cgal/surface_ops.cpp cgal/csg_corefine.cpp cga
 set_target_properties(interlock_cgal PROPERTIES INTERLOCK_CGAL TRUE)
 target_include_directories(interlock_cgal PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_cgal PRIVATE CGAL::CGAL)
+# GCC 12 at -O2 reports a false -Wmaybe-uninitialized inside CGAL 5.5's
+# self_intersections.h (instantiated by corefinement with throw_on_self_intersection);
+# -Werror would turn a library false positive into a broken build.
+set_source_files_properties(cgal/csg_corefine.cpp cgal/csg_nef.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # Exact kernels crawl without optimisation; keep this target at -O2 in every build type.
 target_compile_options(interlock_cgal PRIVATE -O2)
 interlock_target_flags(interlock_cgal)

@@ -205,8 +205,6 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // 8. the boundary voxels attached to them (Algorithm 1). When some cannot be placed, the
   //    parts are made again with another seed (the paper's remedy), a few times.
   ExtractOptions extract = options.extraction;
-  INTERLOCK_TRY(r.build_volume_voxels, build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size));
-  extract.build_volume = r.build_volume_voxels;
   AttachOptions attach;
   attach.build_volume = full_build_volume(options.build_volume_mm, r.grid.voxel_size);
   std::vector<uint8_t> internal(r.classes.roles.size());
@@ -217,24 +215,43 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     return a.unattached.size() != b.unattached.size() ? a.unattached.size() > b.unattached.size() : a.weak > b.weak;
   };
   bool have = false;
-  for (int tries = 1; tries <= kAttachTries; ++tries) {
-    extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
-    auto extracted = extract_parts(r.grid.dims, internal, extract);
-    if (!extracted) {
-      if (!have) return extracted.error();
-      break;  // keep the best set so far: its leftovers say more than "no layout"
+  // The internal parts leave room for the boundary voxels around them: two voxels per axis
+  // of the build volume, then one, then none when a tight volume leaves no layout (the
+  // attachment still keeps every finished part within the whole volume). Without a build
+  // volume there is one round. Each round gets its share of the time limit.
+  const bool limited = attach.build_volume[0] > 0;
+  const int rounds = limited ? kBoundaryMarginVoxels + 1 : 1;
+  for (int round = 0; round < rounds && !have; ++round) {
+    const int margin = kBoundaryMarginVoxels - round;
+    auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
+    if (!volume) {
+      if (round == 0) return volume.error();
+      break;
     }
-    ExtractResult parts = std::move(extracted.value());
-    const PartLayout initial = parts.layout;
-    AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
-    r.attach_tries = tries;
-    if (!have || worse(r.attach, report)) {
-      r.parts = std::move(parts);
-      r.initial_layout = initial;
-      r.attach = std::move(report);
-      have = true;
+    r.build_volume_voxels = volume.value();
+    extract.build_volume = r.build_volume_voxels;
+    extract.time_limit_s = options.extraction.time_limit_s / rounds;
+    for (int tries = 1; tries <= kAttachTries; ++tries) {
+      extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
+      auto extracted = extract_parts(r.grid.dims, internal, extract);
+      if (!extracted) {
+        if (!have && round + 1 < rounds) break;  // a smaller margin next
+        if (!have) return extracted.error();
+        break;  // keep the best set so far: its leftovers say more than "no layout"
+      }
+      ExtractResult parts = std::move(extracted.value());
+      const PartLayout initial = parts.layout;
+      AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
+      r.attach_tries = tries;
+      r.boundary_margin_voxels = margin;
+      if (!have || worse(r.attach, report)) {
+        r.parts = std::move(parts);
+        r.initial_layout = initial;
+        r.attach = std::move(report);
+        have = true;
+      }
+      if (r.attach.ok() && r.attach.weak == 0) break;
     }
-    if (r.attach.ok() && r.attach.weak == 0) break;
   }
   if (r.attach.ok() && r.attach.weak > 0)
     r.warnings.push_back(std::to_string(r.attach.weak) + " boundary voxels hang on their part by a weak connection " +
@@ -274,16 +291,16 @@ std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double vox
   return v;
 }
 
-Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size) {
+Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size, int margin) {
   std::array<int, 3> v{0, 0, 0};
   if (mm[0] <= 0 && mm[1] <= 0 && mm[2] <= 0) return v;
   for (int a = 0; a < 3; ++a) {
     // Two voxels per axis stay free for the boundary voxels attached around the parts.
-    v[size_t(a)] = int(std::floor(mm[size_t(a)] / voxel_size + 1e-9)) - kBoundaryMarginVoxels;
+    v[size_t(a)] = int(std::floor(mm[size_t(a)] / voxel_size + 1e-9)) - margin;
     if (v[size_t(a)] < 1)
       return make_error(ErrorCode::InvalidArgument,
                         "the build volume is too small for the voxel size: " + std::to_string(mm[size_t(a)]) +
-                            " mm holds fewer than " + std::to_string(kBoundaryMarginVoxels + 1) + " voxels of " +
+                            " mm holds fewer than " + std::to_string(margin + 1) + " voxels of " +
                             std::to_string(voxel_size) + " mm; use a larger --resolution");
   }
   return v;

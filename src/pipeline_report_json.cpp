@@ -43,6 +43,7 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
   return {{"count", layout.part_count},
           {"verified", r.verification.ok},
           {"build_volume_voxels", r.build_volume_voxels},
+          {"boundary_margin_voxels", r.boundary_margin_voxels},
           {"restarts", r.parts.restarts},
           {"balance_moves", r.parts.balance_moves},
           {"internal_size_ratio", r.parts.size_ratio},

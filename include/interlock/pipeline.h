@@ -86,6 +86,7 @@ struct PipelineResult {
   AttachReport attach;
   SeamReport seams;
   int attach_tries = 0;         ///< sets of parts made until every boundary voxel was placed
+  int boundary_margin_voxels = 0;  ///< room per axis the internal parts left for boundary voxels
   VerifyReport verification;  ///< the independent check of the layout the run keeps
   // Geometry (absent with stop_before_csg).
   bool has_geometry = false;
@@ -120,10 +121,11 @@ std::string assembly_document(const PipelineResult& result, const PipelineOption
 std::string part_file_name(int rank, int part_count);
 
 /// Voxels along each axis a part made of internal voxels may span: the build volume in
-/// voxels less kBoundaryMarginVoxels (room for the boundary voxels attached later); all 0
+/// voxels less `margin` (room for the boundary voxels attached later); all 0
 /// when there is no build volume. InvalidArgument when the volume holds too few voxels.
 constexpr int kBoundaryMarginVoxels = 2;
-Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size);
+Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size,
+                                                  int margin = kBoundaryMarginVoxels);
 /// The whole build volume in voxels (what a finished part must fit); all 0 when none.
 std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double voxel_size);
 /// Sets of parts made before the run gives up on attaching the boundary voxels.

@@ -15,3 +15,8 @@ add_executable(interlock_extract_sweep extract_sweep.cpp)
 target_link_libraries(interlock_extract_sweep PRIVATE interlock_core)
 target_compile_definitions(interlock_extract_sweep PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 interlock_target_flags(interlock_extract_sweep)
+
+add_executable(interlock_end_to_end end_to_end.cpp)
+target_link_libraries(interlock_end_to_end PRIVATE interlock_core)
+target_compile_definitions(interlock_end_to_end PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+interlock_target_flags(interlock_end_to_end)
