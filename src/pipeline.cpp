@@ -171,7 +171,11 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
   if (done) done("clearance");
 
   // 12. CSG: each solid intersected with the model, checked as its STL will hold it.
-  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg));
+  // Crumbs below 1e-5 voxel volumes (a fin of the model clipped at a seam) are dropped.
+  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, 1e-5 * h * h * h));
+  if (r.cut.slivers > 0)
+    r.warnings.push_back("dropped " + std::to_string(r.cut.slivers) + " loose crumbs of the model at the seams (" +
+                         std::to_string(r.cut.sliver_volume_mm3) + " mm^3 in all)");
   const std::array<int, 3> fit_voxels = full_build_volume(options.build_volume_mm, h);
   for (int k = 1; k <= layout.part_count; ++k) {
     const CutPart& part = r.cut.parts[size_t(k - 1)];
@@ -280,6 +284,11 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   if (!r.verification.ok)
     return make_error(ErrorCode::Internal, "the part layout failed verification: " +
                                                r.verification.failures.front().message);
+  // A part whose voxels join only across faces without material would fall apart in CSG.
+  for (int k = 1; k <= r.parts.layout.part_count; ++k)
+    if (const int pieces = material_pieces(r.parts.layout, r.voxels, PartId(k)); pieces != 1)
+      return make_error(ErrorCode::NoSolution, "part " + std::to_string(k) + " is " + std::to_string(pieces) +
+                                                   " pieces of the model joined only by empty voxel faces; try another --seed");
   if (done) done("verify");
   return Ok{};
 }

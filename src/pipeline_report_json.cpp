@@ -110,7 +110,9 @@ nlohmann::ordered_json geometry_object(const PipelineResult& r) {
           {"clearance_loss_fraction", r.cut.model_volume_mm3 > 0 ? loss / r.cut.model_volume_mm3 : 0.0},
           {"mating_voxel_faces", r.mating_faces},
           {"split_vertices", r.split_vertices},
-          {"csg_fallbacks", r.cut.fallbacks}};
+          {"csg_fallbacks", r.cut.fallbacks},
+          {"slivers_dropped", r.cut.slivers},
+          {"sliver_volume_mm3", r.cut.sliver_volume_mm3}};
 }
 
 }  // namespace
@@ -158,9 +160,12 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   // One top-level field per line, each value compact: diffable, and the labels stay short.
   std::string text = "{\n";
   size_t i = 0;
-  for (auto it = j.begin(); it != j.end(); ++it, ++i)
-    text += " " + ordered_json(it.key()).dump() + ": " + it.value().dump() + (i + 1 < j.size() ? ",\n" : "\n");
-  return text + "}";
+  for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+    text.append(" ").append(ordered_json(it.key()).dump()).append(": ").append(it.value().dump());
+    text.append(i + 1 < j.size() ? ",\n" : "\n");
+  }
+  text.append("}");
+  return text;
 }
 
 std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions& o) {

@@ -32,6 +32,10 @@ enum class Connection : uint8_t { None = 0, Weak = 1, Normal = 2, Strong = 3 };
 Connection connection_of(float contact);
 const char* connection_name(Connection c);
 
+/// The contact fraction of the face between cell c and its neighbour q across direction d
+/// (the smaller of the two voxels' estimates).
+float face_contact(const VoxelGrid& grid, CellIndex c, int d, CellIndex q);
+
 struct ShapeEdge {
   CellIndex a = 0, b = 0;  ///< a is a boundary voxel; b its neighbour across face `dir`
   int dir = 0;

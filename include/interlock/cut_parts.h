@@ -36,6 +36,8 @@ struct CutReport {
   double model_volume_mm3 = 0;
   double parts_volume_mm3 = 0;  ///< their sum (the model less the clearance)
   int fallbacks = 0;            ///< parts that needed a method after the first
+  int slivers = 0;              ///< loose crumbs dropped (see cut_parts)
+  double sliver_volume_mm3 = 0;
 };
 
 /// What is wrong with a part mesh as a printable solid; empty when nothing.
@@ -45,6 +47,10 @@ std::string part_mesh_defect(const TriMesh& mesh);
 /// that lose a corner in the merge.
 TriMesh round_to_float(const TriMesh& mesh);
 
-Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& solids, CsgMethod method);
+/// `sliver_mm3`: a cut that falls apart into one piece and crumbs smaller than this (a thin
+/// fin of the model clipped at a seam) keeps the piece; the crumbs are counted in the
+/// report. A second piece any larger fails the part.
+Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& solids, CsgMethod method,
+                            double sliver_mm3 = 0);
 
 }  // namespace interlock

@@ -84,10 +84,10 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
         << r.mating_faces << " mating voxel faces\n";
     for (int k = 1; k <= r.parts.layout.part_count; ++k) {
       const CutPart& p = c.parts[size_t(k - 1)];
-      const Vec3 s = p.bbox.size();
+      const Vec3 box = p.bbox.size();
       const int dir = r.parts.layout.directions[size_t(k - 1)];
-      out << "  " << r.part_files[size_t(k - 1)] << "  " << fixed(p.volume_mm3, 1) << " mm^3, " << fixed(s.x, 1) << " x "
-          << fixed(s.y, 1) << " x " << fixed(s.z, 1) << " mm, " << p.mesh.triangles.size() << " triangles, "
+      out << "  " << r.part_files[size_t(k - 1)] << "  " << fixed(p.volume_mm3, 1) << " mm^3, " << fixed(box.x, 1) << " x "
+          << fixed(box.y, 1) << " x " << fixed(box.z, 1) << " mm, " << p.mesh.triangles.size() << " triangles, "
           << (dir >= 0 ? std::string("removed along ") + direction_name(dir) : std::string("the base, stays last")) << " ("
           << p.method << ")\n";
     }

@@ -98,7 +98,7 @@ struct Attacher {
 
   /// The contact fraction of the face between c and its neighbour across d.
   float contact(CellIndex c, int d, CellIndex q) const {
-    return std::min(grid.cells[size_t(c)].contact[size_t(d)], grid.cells[size_t(q)].contact[size_t(d ^ 1)]);
+    return face_contact(grid, c, d, q);
   }
 };
 

@@ -1,5 +1,7 @@
 #include "interlock/classify_voxels.h"
 
+#include <algorithm>
+
 namespace interlock {
 
 Connection connection_of(float contact) {
@@ -70,6 +72,10 @@ VoxelClasses classify_voxels(const VoxelGrid& grid, const ClassifyOptions& optio
         }
       }
   return out;
+}
+
+float face_contact(const VoxelGrid& grid, CellIndex c, int d, CellIndex q) {
+  return std::min(grid.cells[size_t(c)].contact[size_t(d)], grid.cells[size_t(q)].contact[size_t(d ^ 1)]);
 }
 
 }  // namespace interlock

@@ -1,6 +1,8 @@
 // cut_parts.cpp — CSG of every part with the model, with fallbacks and checks.
 #include "interlock/cut_parts.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "cgal/csg.h"
@@ -29,15 +31,29 @@ bool parse_csg_method(const std::string& name, CsgMethod& out) {
   return false;
 }
 
+namespace {
+
+// Through memory on purpose: GCC 12 at -O3 vectorised float(x), float(y) of a vertex here
+// and then stored the original doubles as if double(float(v)) were v, so the x and y of
+// every "rounded" vertex kept full precision (the check passed meshes whose STL files
+// self-intersect). The volatile store forces the real rounding.
+double to_float32(double v) {
+  volatile float f = static_cast<float>(v);
+  return f;
+}
+
+}  // namespace
+
 TriMesh round_to_float(const TriMesh& mesh) {
   TriMesh out;
   std::map<std::array<float, 3>, int32_t> index;
   std::vector<int32_t> remap(mesh.vertices.size());
   for (size_t v = 0; v < mesh.vertices.size(); ++v) {
     const Vec3& p = mesh.vertices[v];
-    const std::array<float, 3> key{float(p.x), float(p.y), float(p.z)};
+    const Vec3 q{to_float32(p.x), to_float32(p.y), to_float32(p.z)};
+    const std::array<float, 3> key{float(q.x), float(q.y), float(q.z)};
     auto [it, inserted] = index.emplace(key, int32_t(out.vertices.size()));
-    if (inserted) out.vertices.push_back({double(key[0]), double(key[1]), double(key[2])});
+    if (inserted) out.vertices.push_back(q);
     remap[v] = it->second;
   }
   for (const auto& t : mesh.triangles) {
@@ -64,20 +80,64 @@ std::string part_mesh_defect(const TriMesh& mesh) {
 
 namespace {
 
+struct Checked {
+  TriMesh mesh;
+  int slivers = 0;
+  double sliver_volume = 0;
+};
+
+/// Drops the components other than the largest when each is below `sliver_mm3`.
+void drop_slivers(Checked& c, double sliver_mm3) {
+  const detail::Topology t = detail::analyze_topology(c.mesh);
+  if (t.components <= 1 || !t.is_closed_manifold_oriented()) return;
+  std::vector<double> volume(size_t(t.components), 0);
+  for (size_t f = 0; f < c.mesh.triangles.size(); ++f) {
+    const auto& tri = c.mesh.triangles[f];
+    const Vec3 a = c.mesh.vertices[size_t(tri[0])], b = c.mesh.vertices[size_t(tri[1])], d = c.mesh.vertices[size_t(tri[2])];
+    volume[size_t(t.face_component[f])] +=
+        (a.x * (b.y * d.z - b.z * d.y) - a.y * (b.x * d.z - b.z * d.x) + a.z * (b.x * d.y - b.y * d.x)) / 6.0;
+  }
+  const size_t keep = size_t(std::max_element(volume.begin(), volume.end()) - volume.begin());
+  for (size_t k = 0; k < volume.size(); ++k)
+    if (k != keep && !(std::abs(volume[k]) < sliver_mm3)) return;  // a real second piece
+  TriMesh kept;
+  std::vector<int32_t> index(c.mesh.vertices.size(), -1);
+  for (size_t f = 0; f < c.mesh.triangles.size(); ++f) {
+    if (size_t(t.face_component[f]) != keep) continue;
+    std::array<int32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      int32_t& v = index[size_t(c.mesh.triangles[f][size_t(k)])];
+      if (v < 0) {
+        v = int32_t(kept.vertices.size());
+        kept.vertices.push_back(c.mesh.vertices[size_t(c.mesh.triangles[f][size_t(k)])]);
+      }
+      tri[size_t(k)] = v;
+    }
+    kept.triangles.push_back(tri);
+  }
+  for (size_t k = 0; k < volume.size(); ++k)
+    if (k != keep) c.sliver_volume += std::abs(volume[k]);
+  c.slivers += int(volume.size()) - 1;
+  c.mesh = std::move(kept);
+}
+
 /// The checked, float-rounded result of one method; the defect as the error otherwise.
-Result<TriMesh> checked(Result<TriMesh> cut) {
+Result<Checked> checked(Result<TriMesh> cut, double sliver_mm3) {
   if (!cut) return cut.error();
-  TriMesh rounded = round_to_float(cut.value());
-  const std::string defect = part_mesh_defect(rounded);
+  Checked c;
+  c.mesh = round_to_float(cut.value());
+  if (sliver_mm3 > 0) drop_slivers(c, sliver_mm3);
+  const std::string defect = part_mesh_defect(c.mesh);
   if (!defect.empty()) return make_error(ErrorCode::Internal, defect);
-  return rounded;
+  return c;
 }
 
 }  // namespace
 
-Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& solids, CsgMethod method) {
+Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& solids, CsgMethod method,
+                            double sliver_mm3) {
   const size_t n = solids.size();
-  std::vector<Result<TriMesh>> results(n, make_error(ErrorCode::Internal, "not cut"));
+  std::vector<Result<Checked>> results(n, make_error(ErrorCode::Internal, "not cut"));
   std::vector<std::string> methods(n), failures(n);
   if (method != CsgMethod::Nef) {
     parallel_for(n, [&](size_t i) {
@@ -85,7 +145,7 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
       for (int attempt = 0; attempt < 2; ++attempt) {
         const bool exact = attempt == 0 ? exact_first : true;
         if (attempt == 1 && method != CsgMethod::Auto) break;
-        results[i] = checked(cgal::corefine_intersection(model, solids[i].mesh, exact));
+        results[i] = checked(cgal::corefine_intersection(model, solids[i].mesh, exact), sliver_mm3);
         if (results[i]) {
           methods[i] = exact ? "epeck" : "epick";
           break;
@@ -108,7 +168,7 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
     std::vector<Result<TriMesh>> nef = cgal::nef_intersections(model, left);
     for (size_t j = 0; j < left.size(); ++j) {
       const size_t i = left_index[j];
-      results[i] = checked(std::move(nef[j]));
+      results[i] = checked(std::move(nef[j]), sliver_mm3);
       if (results[i]) methods[i] = "nef";
       else failures[i] += std::string(failures[i].empty() ? "" : "; ") + "nef: " + results[i].error().message;
     }
@@ -119,7 +179,9 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
     if (!results[i])
       return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(i + 1) + ": no clean CSG result (" + failures[i] + ")");
     CutPart part;
-    part.mesh = std::move(results[i].value());
+    report.slivers += results[i].value().slivers;
+    report.sliver_volume_mm3 += results[i].value().sliver_volume;
+    part.mesh = std::move(results[i].value().mesh);
     part.volume_mm3 = signed_volume(part.mesh);
     part.bbox = bounding_box(part.mesh.vertices);
     part.method = methods[i];

@@ -6,6 +6,29 @@
 
 namespace interlock {
 
+int material_pieces(const PartLayout& layout, const VoxelGrid& grid, PartId k) {
+  std::vector<uint8_t> seen(layout.labels.size(), 0);
+  std::vector<CellIndex> stack;
+  int pieces = 0;
+  for (CellIndex start = 0; start < CellIndex(layout.labels.size()); ++start) {
+    if (layout.labels[size_t(start)] != k || seen[size_t(start)]) continue;
+    ++pieces;
+    seen[size_t(start)] = 1;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const CellIndex c = stack.back();
+      stack.pop_back();
+      for (int d = 0; d < 6; ++d) {
+        const CellIndex q = layout.neighbour(c, d);
+        if (q < 0 || seen[size_t(q)] || layout.labels[size_t(q)] != k || !(face_contact(grid, c, d, q) > 0)) continue;
+        seen[size_t(q)] = 1;
+        stack.push_back(q);
+      }
+    }
+  }
+  return pieces;
+}
+
 double seam_score(const PartLayout& layout, const SaliencyGraph& saliency) {
   double s = 0;
   for (const SaliencyEdge& e : saliency.edges) {
@@ -41,8 +64,7 @@ SeamReport refine_seams(PartLayout& layout, const VoxelGrid& grid, const Salienc
     for (int d = 0; d < 6; ++d) {
       const CellIndex q = layout.neighbour(v, d);
       if (q < 0 || layout.labels[size_t(q)] != to) continue;
-      const float f = std::min(grid.cells[size_t(v)].contact[size_t(d)], grid.cells[size_t(q)].contact[size_t(d ^ 1)]);
-      if (connection_of(f) >= Connection::Normal) return true;
+      if (connection_of(face_contact(grid, v, d, q)) >= Connection::Normal) return true;
     }
     return false;
   };
@@ -69,7 +91,8 @@ SeamReport refine_seams(PartLayout& layout, const VoxelGrid& grid, const Salienc
         const PartId from = layout.labels[size_t(t.v)];
         layout.labels[size_t(t.v)] = t.to;
         ++report.trials;
-        if (verify_interlocking(layout, verify).ok) {
+        if (material_pieces(layout, grid, from) == 1 && material_pieces(layout, grid, t.to) == 1 &&
+            verify_interlocking(layout, verify).ok) {
           ++report.moves;
           improved = true;
           break;

@@ -108,8 +108,8 @@ TEST_P(EndToEnd, WithoutClearanceThePartsAddUpToTheModel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SmallModels, EndToEnd, ::testing::ValuesIn(kSmallModels),
-                         [](const auto& info) {
-                           std::string n = info.param.file;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.file;
                            std::replace(n.begin(), n.end(), '.', '_');
                            return n;
                          });

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "detail/sha256.h"
+#include "interlock/cut_parts.h"
 #include "interlock/load_mesh.h"
 #include "interlock/output_folder.h"
 #include "io/write_stl.h"
@@ -38,6 +39,19 @@ TEST(BinaryStl, ReadsBackAsTheSameSolid) {
   EXPECT_EQ(back.value().report.verdict, "ok");
   EXPECT_EQ(back.value().report.vertices, 8);
   EXPECT_DOUBLE_EQ(back.value().report.volume_mm3, 60.0);
+}
+
+TEST(RoundToFloat, EveryCoordinateEndsUpFloatExactAndCoincidentVerticesMerge) {
+  // GCC 12 -O3 once kept x and y of each vertex at double precision here.
+  TriMesh m;
+  m.vertices = {{-111.3637111, 83.0556354, 16.95327761}, {-111.3637112, 83.0556355, 16.95327762}, {1, 2, 3}, {4, 5, 6}};
+  m.triangles = {{0, 2, 3}, {1, 3, 2}, {0, 1, 2}};
+  const TriMesh r = round_to_float(m);
+  ASSERT_EQ(r.vertices.size(), 3u);  // vertices 0 and 1 share their float position
+  EXPECT_EQ(r.vertices[0].x, -111.36370849609375);
+  EXPECT_EQ(r.vertices[0].y, 83.05563354492188);
+  EXPECT_EQ(r.vertices[0].z, 16.953277587890625);
+  EXPECT_EQ(r.triangles.size(), 2u);  // the face that lost a corner is gone
 }
 
 TEST(OutputFolder, ReplacesOnlyWithForceAndLeavesNoTemporary) {
