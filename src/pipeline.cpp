@@ -173,6 +173,9 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
   // 12. CSG: each solid intersected with the model, checked as its STL will hold it.
   // Crumbs below 1e-5 voxel volumes (a fin of the model clipped at a seam) are dropped.
   INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, 1e-5 * h * h * h));
+  if (r.cut.rounding_repairs > 0)
+    r.warnings.push_back(std::to_string(r.cut.rounding_repairs) +
+                         " float32-rounding folds in the cut faces were repaired locally (CGAL remove_self_intersections)");
   if (r.cut.slivers > 0)
     r.warnings.push_back("dropped " + std::to_string(r.cut.slivers) + " loose crumbs of the model at the seams (" +
                          std::to_string(r.cut.sliver_volume_mm3) + " mm^3 in all)");
@@ -219,21 +222,22 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     return a.unattached.size() != b.unattached.size() ? a.unattached.size() > b.unattached.size() : a.weak > b.weak;
   };
   bool have = false;
+  int made = 0;  // sets of parts made (and attached to)
   // The internal parts leave room for the boundary voxels around them: two voxels per axis
   // of the build volume, then one, then none when a tight volume leaves no layout (the
-  // attachment still keeps every finished part within the whole volume). Without a build
-  // volume there is one round. Each round gets its share of the time limit.
+  // attachment still keeps every finished part within the whole volume), or leaves boundary
+  // voxels it cannot place. Without a build volume there is one round. Each round gets its
+  // share of the time limit; the best set of parts over all rounds is kept.
   const bool limited = attach.build_volume[0] > 0;
   const int rounds = limited ? kBoundaryMarginVoxels + 1 : 1;
-  for (int round = 0; round < rounds && !have; ++round) {
+  for (int round = 0; round < rounds && !(have && r.attach.ok()); ++round) {
     const int margin = kBoundaryMarginVoxels - round;
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
     if (!volume) {
       if (round == 0) return volume.error();
       break;
     }
-    r.build_volume_voxels = volume.value();
-    extract.build_volume = r.build_volume_voxels;
+    extract.build_volume = volume.value();
     extract.time_limit_s = options.extraction.time_limit_s / rounds;
     for (int tries = 1; tries <= kAttachTries; ++tries) {
       extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
@@ -246,9 +250,10 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       ExtractResult parts = std::move(extracted.value());
       const PartLayout initial = parts.layout;
       AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
-      r.attach_tries = tries;
-      r.boundary_margin_voxels = margin;
+      ++made;
       if (!have || worse(r.attach, report)) {
+        r.boundary_margin_voxels = margin;
+        r.build_volume_voxels = volume.value();
         r.parts = std::move(parts);
         r.initial_layout = initial;
         r.attach = std::move(report);
@@ -257,6 +262,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       if (r.attach.ok() && r.attach.weak == 0) break;
     }
   }
+  r.attach_tries = made;
   if (r.attach.ok() && r.attach.weak > 0)
     r.warnings.push_back(std::to_string(r.attach.weak) + " boundary voxels hang on their part by a weak connection " +
                          "(a face less than 5% inside the model): thin spots after CSG");

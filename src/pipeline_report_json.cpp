@@ -112,6 +112,7 @@ nlohmann::ordered_json geometry_object(const PipelineResult& r) {
           {"split_vertices", r.split_vertices},
           {"csg_fallbacks", r.cut.fallbacks},
           {"slivers_dropped", r.cut.slivers},
+          {"rounding_repairs", r.cut.rounding_repairs},
           {"sliver_volume_mm3", r.cut.sliver_volume_mm3}};
 }
 

@@ -5,7 +5,8 @@
 // "nef" uses only Nef (the design card's path, for comparison); "epick" / "epeck" only that
 // kernel. Parts are cut in parallel. Every result is rounded to float32 and welded (exactly
 // what its STL file will hold) and then checked: closed, 2-manifold, consistently oriented,
-// no degenerate or self-intersecting faces, one component, positive volume.
+// no degenerate or self-intersecting faces, one component, positive volume. A fold that
+// the rounding made (a micrometre needle triangle) is repaired locally and checked again.
 // Fails: ErrorCode::Internal naming the part and its defect when no method gives a clean
 // result for it.
 #pragma once
@@ -37,6 +38,7 @@ struct CutReport {
   double parts_volume_mm3 = 0;  ///< their sum (the model less the clearance)
   int fallbacks = 0;            ///< parts that needed a method after the first
   int slivers = 0;              ///< loose crumbs dropped (see cut_parts)
+  int rounding_repairs = 0;     ///< folds from float32 rounding repaired locally
   double sliver_volume_mm3 = 0;
 };
 

@@ -82,6 +82,7 @@ namespace {
 
 struct Checked {
   TriMesh mesh;
+  int repairs = 0;  ///< float-rounding folds repaired
   int slivers = 0;
   double sliver_volume = 0;
 };
@@ -127,7 +128,18 @@ Result<Checked> checked(Result<TriMesh> cut, double sliver_mm3) {
   Checked c;
   c.mesh = round_to_float(cut.value());
   if (sliver_mm3 > 0) drop_slivers(c, sliver_mm3);
-  const std::string defect = part_mesh_defect(c.mesh);
+  std::string defect = part_mesh_defect(c.mesh);
+  // Rounding to float32 can fold a needle triangle of the cut (edges of a micrometre, its
+  // apex almost on the opposite edge) over its neighbour. CGAL's local repair removes the
+  // fold and refills the patch (a few faces, well below a tenth of a millimetre); the
+  // result is rounded and checked again.
+  for (int round = 0; round < 2 && defect == "self-intersecting"; ++round) {
+    auto repaired = cgal::repair_self_intersections(c.mesh);
+    if (!repaired) break;
+    c.mesh = round_to_float(repaired.value().mesh);
+    ++c.repairs;
+    defect = part_mesh_defect(c.mesh);
+  }
   if (!defect.empty()) return make_error(ErrorCode::Internal, defect);
   return c;
 }
@@ -180,6 +192,7 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
       return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(i + 1) + ": no clean CSG result (" + failures[i] + ")");
     CutPart part;
     report.slivers += results[i].value().slivers;
+    report.rounding_repairs += results[i].value().repairs;
     report.sliver_volume_mm3 += results[i].value().sliver_volume;
     part.mesh = std::move(results[i].value().mesh);
     part.volume_mm3 = signed_volume(part.mesh);

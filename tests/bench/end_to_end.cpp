@@ -5,6 +5,7 @@
 // verifies and every STL, read back strictly, is one clean closed solid that fits.
 //   interlock_end_to_end [SEEDS] [FRACTION]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -68,8 +69,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(tmp);
   const double limit = 200.0 * fraction;
   std::printf("model scaled to 200 mm, build volume %.0f mm cube, %d seeds, clearance 0.2 mm\n\n", limit, seeds);
-  std::printf("%-16s %5s %5s %7s %9s %9s %9s  %s\n", "model", "grid", "parts", "ok", "median s", "csg s", "loss %",
-              "first failure");
+  std::printf("%-16s %5s %5s %7s %9s %9s %9s %10s  %s\n", "model", "grid", "parts", "ok", "median s", "csg s", "loss %",
+              "vol err c=0", "first failure");
   for (const Case& c : kCases) {
     std::vector<double> total, csg;
     double loss = 0;
@@ -101,13 +102,30 @@ int main(int argc, char** argv) {
         if (st.stage == "csg") csg.push_back(st.seconds);
       loss += 100 * (1 - r.value().cut.parts_volume_mm3 / r.value().cut.model_volume_mm3);
     }
+    // The volume check without clearance (seed 1): the parts add up to the model.
+    double volume_error = -1;
+    {
+      PipelineOptions p;
+      p.input = dir + "/" + c.file;
+      const MeshCheck probe = check_mesh_file(p.input, LoadOptions{});
+      const Vec3 s = probe.report.bbox_mm.size();
+      p.load.scale = 200.0 / std::max({s.x, s.y, s.z});
+      p.grid.resolution = c.resolution;
+      p.extraction.parts = c.parts;
+      p.build_volume_mm = {limit, limit, limit};
+      p.solids.clearance_mm = 0;
+      if (auto r = run_pipeline(p))
+        volume_error = std::abs(r.value().cut.parts_volume_mm3 - r.value().cut.model_volume_mm3) / r.value().cut.model_volume_mm3;
+    }
     auto median = [](std::vector<double> v) {
       if (v.empty()) return 0.0;
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
-    std::printf("%-16s %5d %5d %4d/%-2d %9.2f %9.2f %9.2f  %s\n", c.file, c.resolution, c.parts, ok, seeds, median(total),
-                median(csg), ok ? loss / ok : 0.0, failure.c_str());
+    char err[32] = "-";
+    if (volume_error >= 0) std::snprintf(err, sizeof err, "%.1e", volume_error);
+    std::printf("%-16s %5d %5d %4d/%-2d %9.2f %9.2f %9.2f %10s  %s\n", c.file, c.resolution, c.parts, ok, seeds, median(total),
+                median(csg), ok ? loss / ok : 0.0, err, failure.c_str());
     std::fflush(stdout);
   }
   std::filesystem::remove_all(tmp);
