@@ -74,9 +74,26 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   }
 
   // 4. Remesh and deform tiny and disconnected fragments out of their voxels (Eq. 1).
+  //    A placement whose deformation would fold the surface is replaced by the next
+  //    seed's grid (twice at most), with a warning.
   r.input_mesh = loaded.mesh;
-  INTERLOCK_TRY(DeformedModel deformed,
-                deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample));
+  auto deformed_or = deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample);
+  GridOptions grid_options = options.grid;
+  for (int retry = 1; retry <= 2 && !deformed_or && deformed_or.error().code == ErrorCode::GeometryFailure; ++retry) {
+    grid_options.seed += 0x2545f4914f6cdd1dull;
+    INTERLOCK_TRY(GridChoice again, choose_grid(r.input_mesh, grid_options));
+    r.warnings.push_back("the grid chosen for --seed " + std::to_string(options.grid.seed) + ": " +
+                         deformed_or.error().message.substr(0, deformed_or.error().message.find(" (")) +
+                         "; used another placement (" + std::to_string(retry) + ")");
+    choice = std::move(again);
+    r.grid = choice.spec;
+    r.grid_trials = int(choice.trials.size());
+    r.chosen_trial = choice.chosen_trial;
+    r.before_deformation = count(choice.grid);
+    deformed_or = deform_fragments(TriMesh(r.input_mesh), std::move(choice.grid), options.deform, options.grid.sample);
+  }
+  if (!deformed_or) return deformed_or.error();
+  DeformedModel deformed = std::move(deformed_or.value());
   r.deformation = deformed.report;
   r.after_deformation = count(deformed.grid);
   if (r.after_deformation.tiny || r.after_deformation.disconnected)

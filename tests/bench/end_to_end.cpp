@@ -32,7 +32,9 @@ constexpr Case kCases[] = {{"duck.obj", 11, 6},      {"bimba.obj", 11, 8},      
                            {"bunny.obj", 12, 12},    {"rabbit.off", 16, 16},      {"buddha_head.obj", 16, 20},
                            {"duck.glb", 11, 6},      {"ball.off", 12, 10},        {"pumpkin.obj", 12, 10},
                            {"vase.obj", 12, 6},      {"torus.stl", 16, 6},        {"ring.obj", 16, 6},
-                           {"fertility.off", 28, 4}, {"fixed_top.ply", 48, 3}};
+                           {"fertility.off", 28, 4}, {"fixed_top.ply", 48, 8}};
+// fixed_top is a square plate: in a cube smaller than its side each of its four corners
+// needs its own part, so the data tests' 3 parts cannot fit; 8 here.
 
 /// Empty when the folder is good; the first defect otherwise.
 std::string check_folder(const std::string& dir, double limit) {
@@ -53,6 +55,19 @@ std::string check_folder(const std::string& dir, double limit) {
     if (std::max({s.x, s.y, s.z}) > limit) return f + ": does not fit";
   }
   return {};
+}
+
+PipelineOptions options_for(const std::string& dir, const Case& c, int seed, double limit) {
+  PipelineOptions p;
+  p.input = dir + "/" + c.file;
+  const MeshCheck probe = check_mesh_file(p.input, LoadOptions{});
+  const Vec3 s = probe.report.bbox_mm.size();
+  p.load.scale = 200.0 / std::max({s.x, s.y, s.z});
+  p.grid.resolution = c.resolution;
+  p.grid.seed = uint64_t(seed);
+  p.extraction.parts = c.parts;
+  p.build_volume_mm = {limit, limit, limit};
+  return p;
 }
 
 }  // namespace
@@ -77,15 +92,7 @@ int main(int argc, char** argv) {
     int ok = 0;
     std::string failure;
     for (int seed = 1; seed <= seeds; ++seed) {
-      PipelineOptions p;
-      p.input = dir + "/" + c.file;
-      const MeshCheck probe = check_mesh_file(p.input, LoadOptions{});
-      const Vec3 s = probe.report.bbox_mm.size();
-      p.load.scale = 200.0 / std::max({s.x, s.y, s.z});
-      p.grid.resolution = c.resolution;
-      p.grid.seed = uint64_t(seed);
-      p.extraction.parts = c.parts;
-      p.build_volume_mm = {limit, limit, limit};
+      PipelineOptions p = options_for(dir, c, seed, limit);
       p.output_dir = tmp + "/" + std::to_string(seed) + "_" + c.file;
       Stopwatch watch;
       auto r = run_pipeline(p);
@@ -105,14 +112,7 @@ int main(int argc, char** argv) {
     // The volume check without clearance (seed 1): the parts add up to the model.
     double volume_error = -1;
     {
-      PipelineOptions p;
-      p.input = dir + "/" + c.file;
-      const MeshCheck probe = check_mesh_file(p.input, LoadOptions{});
-      const Vec3 s = probe.report.bbox_mm.size();
-      p.load.scale = 200.0 / std::max({s.x, s.y, s.z});
-      p.grid.resolution = c.resolution;
-      p.extraction.parts = c.parts;
-      p.build_volume_mm = {limit, limit, limit};
+      PipelineOptions p = options_for(dir, c, 1, limit);
       p.solids.clearance_mm = 0;
       if (auto r = run_pipeline(p))
         volume_error = std::abs(r.value().cut.parts_volume_mm3 - r.value().cut.model_volume_mm3) / r.value().cut.model_volume_mm3;
