@@ -160,69 +160,6 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   return r;
 }
 
-std::string part_file_name(int rank, int part_count) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "part_%0*d.stl", part_count >= 100 ? 3 : 2, rank);
-  return buf;
-}
-
-Status make_geometry(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
-  const PartLayout& layout = r.parts.layout;
-  const double h = r.grid.voxel_size, c = options.solids.clearance_mm;
-  // 11. Clearance (paper step 4): half of it off every voxel face shared with another part,
-  //     none on the outer surface; the voxel solids reach past the surface elsewhere.
-  if (c > kClearanceWarnFraction * h)
-    r.warnings.push_back("the clearance (" + std::to_string(c) + " mm) is more than " +
-                         std::to_string(int(kClearanceWarnFraction * 100)) + "% of the voxel size (" +
-                         std::to_string(h) + " mm): parts lose much volume at their seams");
-  INTERLOCK_TRY(std::vector<PartSolid> solids, build_part_solids(r.grid, layout, options.solids));
-  r.mating_faces = 0;
-  for (CellIndex cell = 0; cell < CellIndex(layout.labels.size()); ++cell)
-    for (int d = 0; d < 6; d += 2) {
-      const CellIndex nb = layout.neighbour(cell, d);
-      r.mating_faces += nb >= 0 && layout.labels[size_t(cell)] > 0 && layout.labels[size_t(nb)] > 0 &&
-                        layout.labels[size_t(cell)] != layout.labels[size_t(nb)];
-    }
-  r.split_vertices = 0;
-  for (const PartSolid& s : solids) r.split_vertices += s.split_vertices;
-  if (done) done("clearance");
-
-  // 12. CSG: each solid intersected with the model, checked as its STL will hold it.
-  // Crumbs below 1e-5 voxel volumes (a fin of the model clipped at a seam) are dropped.
-  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, 1e-5 * h * h * h));
-  if (r.cut.rounding_repairs > 0)
-    r.warnings.push_back(std::to_string(r.cut.rounding_repairs) +
-                         " float32-rounding folds in the cut faces were repaired locally (CGAL remove_self_intersections)");
-  if (r.cut.slivers > 0)
-    r.warnings.push_back("dropped " + std::to_string(r.cut.slivers) + " loose crumbs of the model at the seams (" +
-                         std::to_string(r.cut.sliver_volume_mm3) + " mm^3 in all)");
-  const std::array<int, 3> fit_voxels = full_build_volume(options.build_volume_mm, h);
-  for (int k = 1; k <= layout.part_count; ++k) {
-    const CutPart& part = r.cut.parts[size_t(k - 1)];
-    if (fit_voxels[0] > 0) {
-      std::array<double, 3> size{part.bbox.size().x, part.bbox.size().y, part.bbox.size().z};
-      std::array<double, 3> limit = options.build_volume_mm;
-      std::sort(size.begin(), size.end());
-      std::sort(limit.begin(), limit.end());
-      for (int a = 0; a < 3; ++a)
-        if (size[size_t(a)] > limit[size_t(a)] + 1e-6)
-          return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " (" + std::to_string(size[0]) +
-                                                            " x " + std::to_string(size[1]) + " x " + std::to_string(size[2]) +
-                                                            " mm) does not fit the build volume after CSG");
-    }
-    r.part_files.push_back(part_file_name(k, layout.part_count));
-  }
-  const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
-  if (c == 0 && std::abs(loss) > 1e-4 * r.cut.model_volume_mm3)
-    r.warnings.push_back("the parts' volumes differ from the model's by " +
-                         std::to_string(100 * loss / r.cut.model_volume_mm3) + "% without clearance");
-  if (r.cut.fallbacks > 0)
-    r.warnings.push_back(std::to_string(r.cut.fallbacks) + " parts needed a slower CSG method (epeck or nef)");
-  r.has_geometry = true;
-  if (done) done("csg");
-  return Ok{};
-}
-
 Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
   // 7. Interlocking parts from the internal voxels (paper section 5, step 1; Song 2012),
   //    each within the printer's volume less a margin for the boundary voxels added later;

@@ -20,3 +20,8 @@ add_executable(interlock_end_to_end end_to_end.cpp)
 target_link_libraries(interlock_end_to_end PRIVATE interlock_core)
 target_compile_definitions(interlock_end_to_end PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 interlock_target_flags(interlock_end_to_end)
+
+add_executable(interlock_paper_table1 paper_table1.cpp)
+target_link_libraries(interlock_paper_table1 PRIVATE interlock_core)
+target_compile_definitions(interlock_paper_table1 PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+interlock_target_flags(interlock_paper_table1)

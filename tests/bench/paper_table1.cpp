@@ -1,0 +1,109 @@
+// paper_table1.cpp — one row of the Table 1 comparison per call (one process per model, so
+// the peak RSS is the model's own): the paper's grid and part count, the model scaled to
+// 200 mm, a cube build volume of the paper's length ratio x 200 mm (the largest part must
+// fit, as in the paper), SEEDS seeds; per-stage median wall time, total, peak RSS, our
+// length ratio (longest part side / longest model side), verification, and the paper's
+// time and ratio beside ours. With --nef, the CSG stage is run again with Nef on the same
+// parts and the Nef / corefinement time ratio printed.
+//   interlock_paper_table1 INDEX [SEEDS] [--nef]     (INDEX 0..5; --header for the header)
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "interlock/cut_parts.h"
+#include "interlock/load_mesh.h"
+#include "interlock/pipeline.h"
+#include "interlock/timer.h"
+#include "paper_models.h"
+
+using namespace interlock;
+
+namespace {
+
+struct PaperRow {
+  int parts;
+  double seconds;       // Table 1, 3.4 GHz desktop
+  double length_ratio;  // max part length / max model length
+};
+constexpr PaperRow kPaper[] = {{6, 25, 0.665}, {8, 42, 0.635}, {10, 62, 0.615},
+                               {12, 43, 0.755}, {16, 32, 0.445}, {20, 150, 0.580}};
+const char* kStages[] = {"load", "voxelize", "deform", "saliency", "extract+attach", "seams", "clearance", "csg"};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--header") == 0) {
+    std::printf("%-13s %5s %6s", "model", "parts", "bv mm");
+    for (const char* s : kStages) std::printf(" %8.8s", s);
+    std::printf(" %7s %6s %7s %7s %6s %8s %7s %6s\n", "total s", "MiB", "ok", "ratio", "paper", "paper s", "speedup",
+                "nef x");
+    return 0;
+  }
+  const int index = argc > 1 ? std::atoi(argv[1]) : 0;
+  const int seeds = argc > 2 ? std::atoi(argv[2]) : 3;
+  const bool nef = argc > 3 && std::strcmp(argv[3], "--nef") == 0;
+  const std::string dir = bench::models_dir();
+  if (dir.empty() || index < 0 || index > 5) {
+    std::printf("../shared/data/models is absent or the index is not 0..5\n");
+    return 0;
+  }
+  const bench::PaperModel& m = bench::kPaperModels[index];
+  const PaperRow& paper = kPaper[index];
+  PipelineOptions p;
+  p.input = dir + "/" + m.file;
+  const Vec3 size = check_mesh_file(p.input, LoadOptions{}).report.bbox_mm.size();
+  p.load.scale = 200.0 / std::max({size.x, size.y, size.z});
+  p.grid.resolution = m.resolution;
+  p.extraction.parts = paper.parts;
+  const double limit = 200.0 * paper.length_ratio;
+  p.build_volume_mm = {limit, limit, limit};
+  std::map<std::string, std::vector<double>> stage;
+  std::vector<double> total, ratio;
+  int ok = 0;
+  double nef_ratio = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    p.grid.seed = uint64_t(seed);
+    auto r = run_pipeline(p);
+    if (!r || !r.value().verification.ok) continue;
+    ++ok;
+    double sum = 0;
+    for (const StageTime& t : r.value().timings) {
+      stage[t.stage].push_back(t.seconds);
+      sum += t.seconds;
+    }
+    total.push_back(sum);
+    double longest = 0;
+    for (const CutPart& part : r.value().cut.parts) {
+      const Vec3 s = part.bbox.size();
+      longest = std::max({longest, s.x, s.y, s.z});
+    }
+    ratio.push_back(longest / 200.0);
+    if (nef && seed == 1) {
+      auto solids = build_part_solids(r.value().grid, r.value().parts.layout, p.solids);
+      Stopwatch watch;
+      auto core = cut_parts(r.value().model, solids.value(), CsgMethod::Epick);
+      const double t_core = watch.lap();
+      auto exact = cut_parts(r.value().model, solids.value(), CsgMethod::Nef);
+      const double t_nef = watch.lap();
+      if (core && exact) nef_ratio = t_nef / t_core;
+    }
+  }
+  std::printf("%-13s %5d %6.0f", m.name, paper.parts, limit);
+  for (const char* s : kStages) std::printf(" %8.3f", median(stage[s]));
+  const double t = median(total);
+  std::printf(" %7.2f %6lld %4d/%-2d %6.1f%% %5.1f%% %8.0f %6.0fx", t, (long long)(peak_rss_kib() / 1024), ok, seeds,
+              100 * median(ratio), 100 * paper.length_ratio, paper.seconds, t > 0 ? paper.seconds / t : 0.0);
+  if (nef) std::printf(" %6.1f", nef_ratio);
+  std::printf("\n");
+  return 0;
+}
