@@ -18,8 +18,8 @@ struct OutputFile {
   std::string bytes;
 };
 
-/// Before any work: DIR must not exist unless `force` (InvalidArgument), and its parent
-/// must exist (OutputFailure).
+/// Before any work: DIR must not exist unless `force` (InvalidArgument), and its nearest
+/// existing ancestor must be a folder (OutputFailure); missing parents are made on writing.
 Status check_output_folder(const std::string& dir, bool force);
 
 Status write_output_folder(const std::string& dir, const std::vector<OutputFile>& files, bool force);

@@ -102,6 +102,7 @@ OPTIONS
         assembly.json (the voxel layout, removal directions, per-part volume and bounding
         box, the input's SHA-256, every option, timings). The folder is written under a
         temporary name and renamed when complete: a failed run leaves nothing behind.
+        Missing parent folders are made.
         Without -o the whole run is made and checked, and nothing is written.
 
     --force

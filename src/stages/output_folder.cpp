@@ -28,8 +28,11 @@ Status check_output_folder(const std::string& dir, const bool force) {
                       p.string() + " already exists; use --force to replace it (only after a successful run)");
   if (fs::exists(p, ec) && !fs::is_directory(p, ec))
     return make_error(ErrorCode::OutputFailure, p.string() + " exists and is not a folder");
-  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec))
+  // Missing parents are made when the folder is written (like mkdir -p); the nearest one
+  // that exists must be a folder.
+  fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  while (!fs::exists(parent, ec) && parent.has_parent_path() && parent != parent.parent_path()) parent = parent.parent_path();
+  if (fs::exists(parent, ec) && !fs::is_directory(parent, ec))
     return make_error(ErrorCode::OutputFailure, "cannot write " + p.string() + ": " + parent.string() + " is not a folder");
   return Ok{};
 }
@@ -40,6 +43,7 @@ Status write_output_folder(const std::string& dir, const std::vector<OutputFile>
   const std::string suffix = ".interlock-tmp-" + std::to_string(::getpid());
   const fs::path tmp = target.string() + suffix;
   std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   fs::remove_all(tmp, ec);
   auto fail = [&](const std::string& what) {
     std::error_code ignored;

@@ -62,10 +62,19 @@ TEST(OutputFolder, ReplacesOnlyWithForceAndLeavesNoTemporary) {
   ASSERT_TRUE(write_output_folder(out + "/", {{"b.txt", "3"}}, true));
   EXPECT_FALSE(std::filesystem::exists(out + "/a.txt"));
   EXPECT_TRUE(std::filesystem::exists(out + "/b.txt"));
-  EXPECT_FALSE(write_output_folder(d.file("missing/parent/out"), {{"a.txt", "1"}}, false));
+  // Missing parents are made; a file in the way is an error that leaves nothing behind.
+  ASSERT_TRUE(write_output_folder(d.file("new/parent/out"), {{"a.txt", "1"}}, false));
+  EXPECT_TRUE(std::filesystem::exists(d.file("new/parent/out/a.txt")));
+  {
+    std::ofstream file(d.file("plain"));
+  }
+  EXPECT_FALSE(write_output_folder(d.file("plain/out"), {{"a.txt", "1"}}, false));
   int entries = 0;
-  for (const auto& e : std::filesystem::directory_iterator(d.path())) entries += bool(e.path().filename() == "out") ? 0 : 1;
-  EXPECT_EQ(entries, 0);
+  for (const auto& e : std::filesystem::directory_iterator(d.path())) {
+    const std::string n = e.path().filename().string();
+    entries += n != "out" && n != "new" && n != "plain";
+  }
+  EXPECT_EQ(entries, 0);  // no temporary folder left
 }
 
 }  // namespace
