@@ -43,6 +43,7 @@ add_library(interlock_core STATIC
   stages/refine_seams.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp
+  stages/material_boxes.cpp
   stages/choose_grid.cpp
   stages/classify_voxels.cpp
   stages/load_mesh.cpp

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "detail/sha256.h"
+#include "detail/voxel_components.h"
 #include "interlock/output_folder.h"
 #include "interlock/timer.h"
 #include "io/write_stl.h"
@@ -109,6 +110,8 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   for (const ShapeEdge& e : r.classes.shape_graph) ++r.shape_edges[int(e.strength)];
   r.model = std::move(deformed.mesh);
   r.voxels = std::move(deformed.grid);
+  // Where the material lies in each voxel: a part fits the printer when its material does.
+  r.material = material_reach_boxes(r.model, r.voxels);
   done("classify");
 
   // 6. Mesh saliency (Lee et al. 2005) on the input, and the saliency connection graph.
@@ -168,6 +171,8 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   ExtractOptions extract = options.extraction;
   AttachOptions attach;
   attach.build_volume = full_build_volume(options.build_volume_mm, r.grid.voxel_size);
+  attach.build_volume_mm = options.build_volume_mm;
+  attach.material = &r.material;
   std::vector<uint8_t> internal(r.classes.roles.size());
   for (size_t c = 0; c < internal.size(); ++c) internal[c] = r.classes.roles[c] == CellRole::Internal;
   // A set of parts that attaches every voxel over normal or strong connections wins at
@@ -183,21 +188,30 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // voxels it cannot place. Without a build volume there is one round. Each round gets its
   // share of the time limit; the best set of parts over all rounds is kept.
   const bool limited = attach.build_volume[0] > 0;
+  // First round: each internal voxel brings the boundary voxels nearest to it into its
+  // part's box (expected_reach_in_voxels); then the uniform margins.
+  std::vector<MaterialBox> reach;
+  if (limited) {
+    reach = expected_reach_in_voxels(r.voxels, r.material, detail::largest_component(r.grid.dims, internal));
+    for (int a = 0; a < 3; ++a) extract.build_volume_reach[size_t(a)] = options.build_volume_mm[size_t(a)] / r.grid.voxel_size;
+  }
+  const int first_round = limited ? -1 : 0;
   const int rounds = limited ? kBoundaryMarginVoxels + 1 : 1;
-  for (int round = 0; round < rounds && !(have && r.attach.ok()); ++round) {
-    const int margin = kBoundaryMarginVoxels - round;
+  for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
+    const int margin = round < 0 ? 0 : kBoundaryMarginVoxels - round;
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
     if (!volume) {
-      if (round == 0) return volume.error();
+      if (round <= first_round) return volume.error();
       break;
     }
     extract.build_volume = volume.value();
-    extract.time_limit_s = options.extraction.time_limit_s / rounds;
+    extract.reach = round < 0 ? &reach : nullptr;
+    extract.time_limit_s = options.extraction.time_limit_s / (rounds - first_round);
     for (int tries = 1; tries <= kAttachTries; ++tries) {
       extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
-        if (!have && round + 1 < rounds) break;  // a smaller margin next
+        if (!have && round + 1 < rounds && limited) break;  // a smaller margin next
         if (!have) return extracted.error();
         break;  // keep the best set so far: its leftovers say more than "no layout"
       }
@@ -228,13 +242,19 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
                       std::to_string(r.attach.unattached.size()) + " boundary voxels could not be attached to any part " +
                           "after " + std::to_string(r.attach_tries) + " sets of parts (the first at voxel (" +
                           std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
-                          ")); try fewer parts (--parts), a larger --build-volume, a finer grid (--resolution) or another --seed");
+                          "); candidate parts were passed over " + std::to_string(r.attach.rejected.build_volume) +
+                          "x for the build volume, " +
+                          std::to_string(r.attach.rejected.blocks_earlier + r.attach.rejected.blocked_ahead) +
+                          "x for blocking, " + std::to_string(r.attach.rejected.weak_connection) +
+                          "x for a weak connection; try fewer parts (--parts), a larger --build-volume, a finer grid (--resolution) or another --seed");
   }
 
   // 9. Cutting seams moved off salient regions (paper step 3): verified voxel moves.
   VerifyOptions verify;
   verify.group_size = extract.group_size;
   verify.build_volume = attach.build_volume;
+  verify.build_volume_mm = attach.build_volume_mm;
+  verify.material = &r.material;
   r.seams = refine_seams(r.parts.layout, r.voxels, r.saliency_graph, verify, options.seams);
   if (done) done("seams");
 

@@ -20,6 +20,7 @@ add_executable(interlock_unit_tests
   unit/choose_grid_test.cpp
   unit/mesh_saliency_test.cpp
   unit/verify_interlocking_test.cpp
+  unit/material_boxes_test.cpp
   unit/extract_parts_test.cpp
   unit/attach_boundary_test.cpp
   unit/refine_seams_test.cpp

@@ -24,12 +24,16 @@
 
 #include "interlock/classify_voxels.h"
 #include "interlock/grid.h"
+#include "interlock/material_boxes.h"
 #include "interlock/parts.h"
 
 namespace interlock {
 
 struct AttachOptions {
   std::array<int, 3> build_volume{0, 0, 0};  ///< per part, in voxels, any axis order; 0 = none
+  /// With both set, a part fits when its material does (material_boxes.h), not its voxels.
+  std::array<double, 3> build_volume_mm{0, 0, 0};
+  const std::vector<MaterialBox>* material = nullptr;  ///< per cell
   /// Before Algorithm 1, grow each part into the voxels of its own exit sweep (which no
   /// later part may take), with the same checks (ALGORITHM.md §4.3).
   bool forced_pass = true;

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "interlock/material_boxes.h"
 #include "interlock/parts.h"
 #include "interlock/result.h"
 
@@ -36,6 +37,12 @@ struct ExtractOptions {
   int parts = 6;                              ///< n
   int group_size = 3;                         ///< K of the local test (3 = recursive)
   std::array<int, 3> build_volume{0, 0, 0};   ///< per part, in voxels, any axis order; 0 = none
+  /// Instead of whole voxels against `build_volume`: per cell, the box its finished part
+  /// will need (in voxel units, cell (x, y, z) spanning [x, x+1] x ...: the cell's material
+  /// and the boundary voxels expected to join it), and the build volume in voxel units.
+  /// A part fits when the union of its cells' boxes does (material_boxes.h).
+  const std::vector<MaterialBox>* reach = nullptr;
+  std::array<double, 3> build_volume_reach{0, 0, 0};
   uint64_t seed = 1;
   int max_restarts = 5000;                    ///< whole restarts before giving up
   double time_limit_s = 20;                   ///< wall-clock budget

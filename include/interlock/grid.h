@@ -70,6 +70,7 @@ struct VoxelShape {
   std::array<float, 6> contact{};   ///< per face direction: fraction of the face's points inside
   VoxelType type = VoxelType::Empty;
   uint8_t components = 0;           ///< connected pieces of the local shape (6-connected samples)
+  uint8_t corners = 0;              ///< bit i + 2j + 4k: the corner at (x+i, y+j, z+k) h is solid
   bool tiny = false;                ///< partial with volume < the tiny threshold
   bool disconnected() const { return components > 1; }
   bool undesired() const { return tiny || disconnected(); }

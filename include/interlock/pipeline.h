@@ -20,6 +20,7 @@
 #include "interlock/deform_fragments.h"
 #include "interlock/extract_parts.h"
 #include "interlock/load_mesh.h"
+#include "interlock/material_boxes.h"
 #include "interlock/mesh_saliency.h"
 #include "interlock/part_solids.h"
 #include "interlock/refine_seams.h"
@@ -76,6 +77,7 @@ struct PipelineResult {
   TriMesh model;  ///< the deformed model, in mm
   VoxelGrid voxels;
   VoxelClasses classes;
+  std::vector<MaterialBox> material;  ///< per cell: where the model's material can reach (build-volume tests)
   SaliencyGraph saliency_graph;
   TriMesh input_mesh;  ///< the checked input, in mm (what saliency was computed on)
   // Extraction (absent with stop_before_extraction).

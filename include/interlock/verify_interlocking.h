@@ -4,7 +4,7 @@
 // Checks, each with a witness on failure:
 //   labels       every label in [0, n], every part non-empty
 //   connected    every part face-connected (all its cells)
-//   build_volume every part's voxel box fits the build volume, any axis permutation
+//   build_volume every part's voxel box (or material box) fits the build volume, any axis permutation
 //   disassembly  part k leaves along its stated direction in one straight move once parts
 //                1..k-1 are gone: no cell of a later part lies ahead of any of its cells
 //                (sweeps over all cells, since CSG only removes material)
@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "interlock/material_boxes.h"
 #include "interlock/parts.h"
 
 namespace interlock {
@@ -28,6 +29,10 @@ namespace interlock {
 struct VerifyOptions {
   int group_size = 3;                          ///< 3: recursive interlocking; > 3: general
   std::array<int, 3> build_volume{0, 0, 0};    ///< in voxels; all 0 = no limit
+  /// With both set, the build-volume check is on the parts' material instead of their
+  /// voxel boxes: the union of their cells' boxes (material_boxes.h) must fit this size.
+  std::array<double, 3> build_volume_mm{0, 0, 0};
+  const std::vector<MaterialBox>* material = nullptr;  ///< per cell
 };
 
 struct VerifyFailure {

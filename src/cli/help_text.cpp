@@ -29,9 +29,10 @@ DESCRIPTION
 
     interlock verify DIR reads DIR/assembly.json (the voxel layout of an output folder),
     checks that every part file it names is there, and runs the exact interlocking
-    verifier on it: every part one face-connected piece within the build volume, straight
-    removal in the recorded order, part 1 the only key, and for group size 3 every
-    intermediate assembly locked by its first part. Exit status 0 when verified, 2 when the
+    verifier on it: every part one face-connected piece, straight removal in the recorded
+    order, part 1 the only key, and for group size 3 every intermediate assembly locked by
+    its first part; with a build volume, every part file is read and must be a clean solid
+    that fits it. Exit status 0 when verified, 2 when the
     folder cannot be read, 3 when the layout fails (each failure on stderr, with the parts
     and direction involved).
 
@@ -141,8 +142,11 @@ OPTIONS
 
     --build-volume XxYxZ
         The printer's build volume in mm, e.g. 250x210x220. Every part must fit it in some
-        axis-aligned orientation. The parts made from internal voxels keep two voxels per
-        axis free for the boundary voxels attached around them. Default: no limit.
+        axis-aligned orientation. What is measured is the part's material (the model inside
+        its voxels, exactly), not its voxel box: a part whose end voxels are half empty may
+        span more voxels than the printer holds. The parts made from internal voxels are
+        first sized with the boundary voxels nearest to them, then with two, one and no
+        voxels per axis kept free for them. Default: no limit.
 
     --no-seams
         Keep the cutting seams where attachment left them. By default boundary voxels move

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "interlock/assembly_file.h"
+#include "interlock/load_mesh.h"
 #include "interlock/verify_interlocking.h"
 
 namespace interlock::cli {
@@ -23,9 +24,29 @@ int run_verify(const std::string& dir, bool json, std::ostream& out, std::ostrea
     }
   VerifyOptions v;
   v.group_size = a.group_size;
+  VerifyReport report = verify_interlocking(a.layout, v);
+  // The build volume is checked on the part files themselves (what gets printed): a
+  // part's voxel box may overhang the printer where its end voxels are partly empty.
   if (a.build_volume_mm[0] > 0)
-    for (int k = 0; k < 3; ++k) v.build_volume[size_t(k)] = int(std::floor(a.build_volume_mm[size_t(k)] / a.voxel_size_mm + 1e-9));
-  const VerifyReport report = verify_interlocking(a.layout, v);
+    for (size_t k = 0; k < a.part_files.size(); ++k) {
+      LoadOptions no_repair;
+      no_repair.repair = false;
+      const MeshCheck part = check_mesh_file((std::filesystem::path(dir) / a.part_files[k]).string(), no_repair);
+      MaterialBox box;
+      box.add(part.report.bbox_mm.min);
+      box.add(part.report.bbox_mm.max);
+      if (!part.mesh) {
+        report.ok = false;
+        report.failures.push_back({"part_file", a.part_files[k] + ": " + part.report.verdict, {int(k) + 1}, -1, {}});
+      } else if (!fits_build_volume(box, a.build_volume_mm, -1e-4)) {
+        const Vec3 e = part.report.bbox_mm.size();
+        report.ok = false;
+        report.failures.push_back({"build_volume", a.part_files[k] + " measures " + std::to_string(e.x) + " x " +
+                                                       std::to_string(e.y) + " x " + std::to_string(e.z) +
+                                                       " mm, more than the build volume",
+                                   {int(k) + 1}, -1, {}});
+      }
+    }
   if (json) {
     out << "{\"format\": \"interlock-verify\", \"version\": 1, \"verified\": " << (report.ok ? "true" : "false")
         << ", \"parts\": " << a.layout.part_count << ", \"group_size\": " << a.group_size << ", \"failures\": [";

@@ -16,9 +16,13 @@ struct Attacher {
   // (min for a + direction, max for a -), or a sentinel when the column has none.
   std::vector<std::vector<int>> rear;
   std::vector<std::array<int, 6>> box;  // per part: lo xyz, hi xyz
+  std::vector<MaterialBox> material_box;  // per part, with AttachOptions::material
+  bool by_material;
 
   Attacher(PartLayout& layout, const VoxelGrid& vg, const AttachOptions& options)
       : g(layout), grid(vg), o(options), n(layout.part_count) {
+    by_material = o.material && o.material->size() == layout.labels.size() && o.build_volume_mm[0] > 0;
+    material_box.resize(size_t(n));
     rear.resize(size_t(n));
     box.assign(size_t(n), {INT_MAX, INT_MAX, INT_MAX, INT_MIN, INT_MIN, INT_MIN});
     for (int k = 0; k < n; ++k) {
@@ -45,6 +49,7 @@ struct Attacher {
   void add(CellIndex c, PartId k) {
     g.labels[size_t(c)] = k;
     const std::array<int, 3> q = coords(c);
+    if (by_material) material_box[size_t(k - 1)].add((*o.material)[size_t(c)]);
     auto& b = box[size_t(k - 1)];
     for (int a = 0; a < 3; ++a) {
       b[size_t(a)] = std::min(b[size_t(a)], q[size_t(a)]);
@@ -57,6 +62,11 @@ struct Attacher {
   }
 
   bool fits(CellIndex c, PartId k) const {
+    if (by_material) {
+      MaterialBox b = material_box[size_t(k - 1)];
+      b.add((*o.material)[size_t(c)]);
+      return fits_build_volume(b, o.build_volume_mm);
+    }
     if (o.build_volume[0] <= 0) return true;
     const std::array<int, 3> q = coords(c);
     const auto& b = box[size_t(k - 1)];

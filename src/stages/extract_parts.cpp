@@ -95,7 +95,12 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
   detail::Extractor ex(dims, internal, options);
   VerifyOptions verify;
   verify.group_size = options.group_size;
-  verify.build_volume = options.build_volume;
+  if (options.reach && options.build_volume_reach[0] > 0) {
+    verify.material = options.reach;  // the cells' boxes, in voxel units like the limit
+    verify.build_volume_mm = options.build_volume_reach;
+  } else {
+    verify.build_volume = options.build_volume;
+  }
   for (int restart = 0; restart <= options.max_restarts && !ex.timed_out(); ++restart) {
     std::vector<detail::Piece> pieces;
     if (!ex.attempt(pieces)) continue;

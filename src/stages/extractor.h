@@ -60,6 +60,19 @@ class Extractor {
       : dims_(dims), domain_(domain), o_(o), rng_(o.seed ^ 0x6578747261637400ull) {
     cells_ = int64_t(dims[0]) * dims[1] * dims[2];
     stamp_.assign(size_t(cells_), 0);
+    const bool reach = o.reach && o.reach->size() == size_t(cells_) && o.build_volume_reach[0] > 0;
+    for (int a = 0; a < 3; ++a) limit_[size_t(a)] = reach ? o.build_volume_reach[size_t(a)] : o.build_volume[size_t(a)];
+    has_limit_ = limit_[0] > 0;
+    slack_ = reach ? 1e-3 : 0;
+    box_.resize(size_t(cells_));
+    for (int64_t c = 0; c < cells_; ++c) {
+      if (reach) {
+        box_[size_t(c)] = (*o.reach)[size_t(c)];
+      } else {
+        const Vec3 q{double(c % dims[0]), double((c / dims[0]) % dims[1]), double(c / (int64_t(dims[0]) * dims[1]))};
+        box_[size_t(c)] = {q, q + Vec3{1, 1, 1}};
+      }
+    }
   }
 
   /// One full attempt: a depth-first search over ranked candidates for each piece; all n
@@ -78,6 +91,8 @@ class Extractor {
     return (q[2] * dims_[1] + q[1]) * dims_[0] + q[0];
   }
   bool in_r(CellIndex c) const { return c >= 0 && label_[size_t(c)] == 0; }
+  /// Whether cells whose boxes unite to `b` fit the build volume (always without one).
+  bool fits(const MaterialBox& b) const { return !has_limit_ || fits_build_volume(b, limit_, slack_); }
   int coord(CellIndex c, int a) const {
     return a == 0 ? c % dims_[0] : a == 1 ? (c / dims_[0]) % dims_[1] : c / (dims_[0] * dims_[1]);
   }
@@ -201,6 +216,10 @@ class Extractor {
   std::vector<int16_t> label_;
   std::vector<float> acc_;
   std::array<int, 3> r_lo_{0, 0, 0}, r_hi_{0, 0, 0};  // the remainder's box
+  std::vector<MaterialBox> box_;  // per cell: what it adds to its part's box (voxel units)
+  std::array<double, 3> limit_{0, 0, 0};  // the build volume, voxel units
+  bool has_limit_ = false;
+  double slack_ = 0;
   std::vector<uint32_t> stamp_;
   uint32_t stamp_value_ = 0;
   std::vector<CellIndex> parent_;

@@ -24,19 +24,10 @@ void Extractor::close_under_rays(std::vector<CellIndex>& set, std::vector<uint8_
 }
 
 bool Extractor::box_fits(const std::vector<CellIndex>& set) const {
-  if (o_.build_volume[0] <= 0) return true;
-  int lo[3] = {dims_[0], dims_[1], dims_[2]}, hi[3] = {-1, -1, -1};
-  for (CellIndex c : set) {
-    const int q[3] = {c % dims_[0], (c / dims_[0]) % dims_[1], c / (dims_[0] * dims_[1])};
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], q[a]);
-      hi[a] = std::max(hi[a], q[a]);
-    }
-  }
-  std::array<int, 3> e = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1}, w = o_.build_volume;
-  std::sort(e.begin(), e.end());
-  std::sort(w.begin(), w.end());
-  return e[0] <= w[0] && e[1] <= w[1] && e[2] <= w[2];
+  if (!has_limit_) return true;
+  MaterialBox b;
+  for (CellIndex c : set) b.add(box_[size_t(c)]);
+  return fits(b);
 }
 
 int Extractor::remaining_neighbours(CellIndex c, const std::vector<uint8_t>& removed, CellIndex out[6]) const {
@@ -327,29 +318,13 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
   };
   for (CellIndex c : piece)
     for (int e = 0; e < 6; ++e) add_front(step(c, e));
-  int lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = dims_[size_t(a)];
-    hi[a] = -1;
-  }
-  for (CellIndex c : piece)
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], coord(c, a));
-      hi[a] = std::max(hi[a], coord(c, a));
-    }
-  std::array<int, 3> w = o_.build_volume;
-  std::sort(w.begin(), w.end());
-  auto fits = [&](const std::vector<CellIndex>& add) {
-    if (o_.build_volume[0] <= 0) return true;
-    int l[3] = {lo[0], lo[1], lo[2]}, h[3] = {hi[0], hi[1], hi[2]};
-    for (CellIndex c : add)
-      for (int a = 0; a < 3; ++a) {
-        l[a] = std::min(l[a], coord(c, a));
-        h[a] = std::max(h[a], coord(c, a));
-      }
-    std::array<int, 3> e = {h[0] - l[0] + 1, h[1] - l[1] + 1, h[2] - l[2] + 1};
-    std::sort(e.begin(), e.end());
-    return e[0] <= w[0] && e[1] <= w[1] && e[2] <= w[2];
+  MaterialBox piece_box;
+  for (CellIndex c : piece) piece_box.add(box_[size_t(c)]);
+  auto fits_with = [&](const std::vector<CellIndex>& add) {
+    if (!has_limit_) return true;
+    MaterialBox b = piece_box;
+    for (CellIndex c : add) b.add(box_[size_t(c)]);
+    return fits(b);
   };
   auto refresh = [&](Entry& en) {
     en.dirty = false;
@@ -380,7 +355,7 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
     }
     // With a build volume, cells on the remainder's box faces are preferred, so the box
     // shrinks (ALGORITHM.md §2.5): the last part is what remains and must fit too.
-    const double face = o_.build_volume[0] > 0 && on_box_face(en.u) ? 1 + knobs.box_face_bonus : 1;
+    const double face = has_limit_ && on_box_face(en.u) ? 1 + knobs.box_face_bonus : 1;
     set_w(en, face * std::pow(sum + 1e-6, -o_.beta));
   };
   while (int64_t(piece.size()) < target) {
@@ -399,7 +374,7 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
         ++misses;
         continue;
       }
-      if (int64_t(piece.size() + en.fresh.size()) > max_size || !fits(en.fresh)) {
+      if (int64_t(piece.size() + en.fresh.size()) > max_size || !fits_with(en.fresh)) {
         set_w(en, 0);  // sizes and boxes only grow: out for good
         continue;
       }
@@ -411,10 +386,7 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
       const std::vector<CellIndex> add = en.fresh;
       for (CellIndex c : add) {
         piece.push_back(c);
-        for (int a = 0; a < 3; ++a) {
-          lo[a] = std::min(lo[a], coord(c, a));
-          hi[a] = std::max(hi[a], coord(c, a));
-        }
+        piece_box.add(box_[size_t(c)]);
         const int32_t sl = slot_[size_t(c)];
         if (sl >= 0) {
           set_w(front[size_t(sl)], 0);
@@ -506,20 +478,16 @@ void Extractor::accessibility() {
 }
 
 double Extractor::box_excess(const std::vector<uint8_t>& in_piece) const {
-  if (o_.build_volume[0] <= 0) return 0;
-  int lo[3] = {dims_[0], dims_[1], dims_[2]}, hi[3] = {-1, -1, -1};
+  if (!has_limit_) return 0;
+  MaterialBox b;
   for (int64_t c = 0; c < cells_; ++c)
-    if (in_r(CellIndex(c)) && !in_piece[size_t(c)])
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], coord(CellIndex(c), a));
-        hi[a] = std::max(hi[a], coord(CellIndex(c), a));
-      }
-  if (hi[0] < 0) return 0;
-  std::array<int, 3> e = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1}, w = o_.build_volume;
+    if (in_r(CellIndex(c)) && !in_piece[size_t(c)]) b.add(box_[size_t(c)]);
+  if (b.empty()) return 0;
+  std::array<double, 3> e{b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z}, w = limit_;
   std::sort(e.begin(), e.end());
   std::sort(w.begin(), w.end());
   double excess = 0;
-  for (int a = 0; a < 3; ++a) excess += std::max(0, e[size_t(a)] - w[size_t(a)]);
+  for (int a = 0; a < 3; ++a) excess += std::max(0.0, e[size_t(a)] - (w[size_t(a)] - slack_));
   return excess;
 }
 

@@ -84,7 +84,7 @@ void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
   }
   // With a build volume the keys are ranked too (the box comes first); without one they
   // stay in the order drawn: the restarts give the variety.
-  if (o_.build_volume[0] > 0)
+  if (has_limit_)
     std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
 }
 

@@ -55,6 +55,7 @@ VoxelShape analyze_voxel(const SampleLattice& lattice, int x, int y, int z, cons
     v.volume = 1.0f;
     v.components = 1;
     v.contact.fill(1.0f);
+    v.corners = 0xFF;
     return v;
   }
   // Partial: weighted volume, face contacts, connected pieces.
@@ -72,6 +73,8 @@ VoxelShape analyze_voxel(const SampleLattice& lattice, int x, int y, int z, cons
       }
     }
   v.type = VoxelType::Partial;
+  for (int i = 0; i < 8; ++i)
+    if (lattice.solid(i0 + (i & 1) * k, j0 + ((i >> 1) & 1) * k, k0 + ((i >> 2) & 1) * k)) v.corners |= uint8_t(1u << i);
   v.volume = float(weighted / (double(k) * k * k));
   v.tiny = v.volume < options.tiny_volume;
   for (int dir = 0; dir < 6; ++dir) {

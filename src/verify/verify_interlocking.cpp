@@ -200,7 +200,19 @@ VerifyReport verify_interlocking(const PartLayout& layout, const VerifyOptions& 
       fail({"connected",
             "part " + std::to_string(k) + " is not face-connected: " + std::to_string(pieces[size_t(k)]) + " pieces",
             {k}, -1, {second[size_t(k)]}});
-  if (options.build_volume[0] > 0) {
+  if (options.material && options.material->size() == size_t(cells) && options.build_volume_mm[0] > 0) {
+    std::vector<MaterialBox> part_box(size_t(n) + 1);
+    for (int64_t c = 0; c < cells; ++c)
+      if (layout.labels[size_t(c)] > 0) part_box[size_t(layout.labels[size_t(c)])].add((*options.material)[size_t(c)]);
+    for (int k = 1; k <= n; ++k)
+      if (!fits_build_volume(part_box[size_t(k)], options.build_volume_mm)) {
+        const Vec3 e = part_box[size_t(k)].hi - part_box[size_t(k)].lo;
+        fail({"build_volume",
+              "part " + std::to_string(k) + "'s material spans " + std::to_string(e.x) + " x " + std::to_string(e.y) +
+                  " x " + std::to_string(e.z) + " mm, more than the build volume",
+              {k}, -1, {}});
+      }
+  } else if (options.build_volume[0] > 0) {
     std::array<int, 3> w = options.build_volume;
     std::sort(w.begin(), w.end());
     for (int k = 1; k <= n; ++k) {

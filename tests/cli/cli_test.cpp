@@ -278,13 +278,24 @@ TEST(CliVerify, ATamperedLayoutFailsWith3) {
   test::CommandResult r = run_interlock({"verify", d.file("out")});
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.err.find("disassembly"), std::string::npos) << r.err;
-  // A build volume smaller than the parts fails too.
+  // With a build volume the part files themselves are measured: 30 mm cubes fit 40 mm,
+  // not 20 mm; a part file that is no solid fails.
   a = cube_assembly(3);
-  a.build_volume_mm = {20, 20, 20};  // 2 voxels
+  a.build_volume_mm = {40, 40, 40};
+  write_folder(d.file("fits"), a);
+  for (const std::string& f : a.part_files) test::write_binary_stl(d.file("fits/" + f), test::make_box({0, 0, 0}, {30, 30, 30}));
+  r = run_interlock({"verify", d.file("fits")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  a.build_volume_mm = {20, 20, 20};
   write_folder(d.file("small"), a);
+  for (const std::string& f : a.part_files) test::write_binary_stl(d.file("small/" + f), test::make_box({0, 0, 0}, {30, 30, 30}));
   r = run_interlock({"verify", d.file("small")});
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("build_volume"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("build_volume: part_01.stl measures 30"), std::string::npos) << r.err;
+  write_folder(d.file("junk_part"), a);  // "solid endsolid": no triangles
+  r = run_interlock({"verify", d.file("junk_part")});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("part_file: part_01.stl"), std::string::npos) << r.err;
 }
 
 TEST(CliVerify, UnreadableFoldersFailWith2) {

@@ -4,9 +4,20 @@
 #include <string>
 #include <vector>
 
+#include "interlock/grid.h"
 #include "interlock/mesh.h"
 
 namespace interlock::test {
+
+/// A grid of unit voxels at the origin, K = 8 samples per edge.
+inline GridSpec unit_grid(int nx, int ny, int nz) {
+  GridSpec s;
+  s.origin = {0, 0, 0};
+  s.voxel_size = 1;
+  s.dims = {nx, ny, nz};
+  s.subsamples_per_axis = 8;
+  return s;
+}
 
 /// Axis-aligned box as 12 outward-oriented triangles (8 vertices).
 RawMesh make_box(Vec3 min, Vec3 max);

@@ -13,14 +13,7 @@ namespace {
 
 TriMesh solid(RawMesh raw) { return test::checked_solid(std::move(raw)); }
 
-GridSpec unit_grid(int nx, int ny, int nz) {
-  GridSpec s;
-  s.origin = {0, 0, 0};
-  s.voxel_size = 1;
-  s.dims = {nx, ny, nz};
-  s.subsamples_per_axis = 8;
-  return s;
-}
+using test::unit_grid;
 
 void expect_valid_solid(const TriMesh& m) {
   RawMesh raw;
