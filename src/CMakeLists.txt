@@ -20,6 +20,7 @@ interlock_target_flags(interlock_io)
 
 add_library(interlock_core STATIC
   mesh.cpp
+  printers.cpp
   assert_fail.cpp
   detail/mesh_topology.cpp
   detail/weld_vertices.cpp
@@ -39,6 +40,7 @@ add_library(interlock_core STATIC
   stages/extractor_pieces.cpp
   stages/balance_parts.cpp
   stages/assembly_file.cpp
+  stages/assembly_steps.cpp
   stages/attach_boundary.cpp
   stages/refine_seams.cpp
   stages/deform_fragments.cpp

@@ -39,6 +39,8 @@ VoxelCounts count(const VoxelGrid& grid) {
 
 Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
   PipelineResult r;
+  r.build_volume_mm = options.build_volume_mm;
+  r.build_volume_source = options.build_volume_source;
   Stopwatch watch;
   const std::function<void(const char*)> done = [&](const char* stage) {
     r.timings.push_back({stage, watch.lap()});

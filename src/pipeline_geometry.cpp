@@ -14,6 +14,12 @@ std::string part_file_name(int rank, int part_count) {
   return buf;
 }
 
+std::vector<std::string> part_file_names(int part_count) {
+  std::vector<std::string> names;
+  for (int k = 1; k <= part_count; ++k) names.push_back(part_file_name(k, part_count));
+  return names;
+}
+
 Status make_geometry(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
   const PartLayout& layout = r.parts.layout;
   const double h = r.grid.voxel_size, c = options.solids.clearance_mm;

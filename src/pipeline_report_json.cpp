@@ -1,6 +1,7 @@
 #include <nlohmann/json.hpp>
 
 #include "interlock/assembly_file.h"
+#include "interlock/assembly_steps.h"
 #include "interlock/pipeline.h"
 #include "stages/report_json.h"
 
@@ -118,6 +119,29 @@ nlohmann::ordered_json geometry_object(const PipelineResult& r) {
 
 }  // namespace
 
+nlohmann::ordered_json steps_array(const PipelineResult& r) {
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  if (!r.has_parts) return steps;
+  int n = 0;
+  for (const AssemblyStep& s : assembly_steps(r.parts.layout, part_file_names(r.parts.layout.part_count)))
+    steps.push_back({{"step", ++n},
+                     {"part", s.part},
+                     {"file", part_file_name(s.part, r.parts.layout.part_count)},
+                     {"action", s.direction < 0 ? "place" : "insert"},
+                     {"direction", s.direction < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(direction_name(s.direction))},
+                     {"touches", s.touches},
+                     {"text", s.text}});
+  return steps;
+}
+
+nlohmann::ordered_json build_volume_object(const PipelineResult& r) {
+  const BuildVolumeSource& b = r.build_volume_source;
+  return {{"usable_mm", r.build_volume_mm[0] > 0 ? nlohmann::ordered_json(r.build_volume_mm) : nlohmann::ordered_json(nullptr)},
+          {"printer", b.printer.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(b.printer)},
+          {"printer_mm", b.printer.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(b.printer_mm)},
+          {"margin_mm", b.margin_mm}};
+}
+
 std::string assembly_document(const PipelineResult& r, const PipelineOptions& o) {
   using nlohmann::ordered_json;
   AssemblyFile core;
@@ -147,10 +171,12 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   j["version"] = base["version"];
   j["input"] = {{"path", r.input.path}, {"sha256", r.input_sha256}, {"unit", unit_name(o.load.unit)}, {"scale", o.load.scale}};
   j["build_volume_mm"] = base["build_volume_mm"];
+  j["build_volume"] = build_volume_object(r);
   j["grid"] = base["grid"];
   j["labels"] = base["labels"];
   j["solid"] = base["solid"];
   j["parts"] = parts;
+  j["assembly_steps"] = steps_array(r);
   j["group_size"] = base["group_size"];
   j["clearance_mm"] = o.solids.clearance_mm;
   j["seed"] = o.grid.seed;
@@ -202,7 +228,9 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"faces_after", d.faces_after},
         {"max_displacement_mm", d.max_displacement_mm},
         {"max_displacement_voxels", d.max_displacement_voxels}}},
+      {"build_volume", build_volume_object(r)},
       {"parts", parts_object(r)},
+      {"assembly_steps", steps_array(r)},
       {"geometry", geometry_object(r)},
       {"output", o.output_dir.empty() || !r.written ? ordered_json(nullptr) : ordered_json(o.output_dir)},
       {"timings_s", timings_object(r, false)},

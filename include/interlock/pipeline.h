@@ -22,6 +22,7 @@
 #include "interlock/load_mesh.h"
 #include "interlock/material_boxes.h"
 #include "interlock/mesh_saliency.h"
+#include "interlock/printers.h"
 #include "interlock/part_solids.h"
 #include "interlock/refine_seams.h"
 #include "interlock/saliency_graph.h"
@@ -38,7 +39,8 @@ struct PipelineOptions {
   ClassifyOptions classify;
   SaliencyOptions saliency;
   ExtractOptions extraction;  ///< parts, group size, time limit (seed: grid.seed; build volume: below)
-  std::array<double, 3> build_volume_mm{0, 0, 0};  ///< the printer's, any orientation; 0 = none
+  std::array<double, 3> build_volume_mm{0, 0, 0};  ///< usable per part, any orientation; 0 = none
+  BuildVolumeSource build_volume_source;  ///< which printer and margin it came from (reports)
   SeamOptions seams;
   SolidOptions solids;               ///< clearance
   CsgMethod csg = CsgMethod::Auto;
@@ -63,6 +65,8 @@ struct VoxelCounts {
 
 struct PipelineResult {
   MeshReport input;
+  std::array<double, 3> build_volume_mm{0, 0, 0};  ///< what every part had to fit (options')
+  BuildVolumeSource build_volume_source;
   GridSpec grid;
   int grid_trials = 0, chosen_trial = 0;
   VoxelCounts before_deformation, after_deformation;
@@ -119,6 +123,8 @@ std::string pipeline_report_json(const PipelineResult& result, const PipelineOpt
 /// The output folder's assembly.json (assembly_file.h's core plus provenance, per-part
 /// geometry, options, timings).
 std::string assembly_document(const PipelineResult& result, const PipelineOptions& options);
+/// The parts' file names ("part_01.stl" ...), whether written or not.
+std::vector<std::string> part_file_names(int part_count);
 /// "part_01.stl" ... (three digits from 100 parts on).
 std::string part_file_name(int rank, int part_count);
 

@@ -140,13 +140,26 @@ OPTIONS
         whole assembly is still locked by part 1 alone, but later steps may have several
         movable parts. Every layout is checked by the exact verifier before it is used.
 
+    --printer NAME
+        Take the build volume from a printer preset (sizes from the makers' slicer
+        profiles): mk4 (250x210x220), mk3s (250x210x210), mini (180^3), core-one
+        (250x220x270), xl (360^3), a1-mini (180^3), a1 (256^3), x1c and p1s (256x256x250),
+        ender3 (220x220x250). "--printer list" prints them; "--printer none" sets no
+        limit. Without --printer and --build-volume the build volume is a 180 mm cube
+        (the smallest common bed), and the report says so.
+
+    --margin MM
+        Kept free on every side of the build volume, from --printer or --build-volume: a
+        part must fit the volume less twice the margin (a 180 mm cube with the default
+        margin holds parts up to 170 mm). Default: 5.
+
     --build-volume XxYxZ
-        The printer's build volume in mm, e.g. 250x210x220. Every part must fit it in some
+        A printer's build volume in mm, e.g. 250x210x220. Every part must fit it in some
         axis-aligned orientation. What is measured is the part's material (the model inside
         its voxels, exactly), not its voxel box: a part whose end voxels are half empty may
         span more voxels than the printer holds. The parts made from internal voxels are
         first sized with the boundary voxels nearest to them, then with two, one and no
-        voxels per axis kept free for them. Default: no limit.
+        voxels per axis kept free for them. Default: see --printer.
 
     --no-seams
         Keep the cutting seams where attachment left them. By default boundary voxels move

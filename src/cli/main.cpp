@@ -43,6 +43,15 @@ int run(int argc, char** argv) {
     std::cout << cli::help_text();
     return 0;
   }
+  if (opts.list_printers) {
+    std::printf("%-10s %-30s %s\n", "name", "printer", "build volume (mm)");
+    for (const PrinterPreset& p : printer_presets())
+      std::printf("%-10s %-30s %g x %g x %g\n", p.name, p.model, p.volume_mm[0], p.volume_mm[1], p.volume_mm[2]);
+    std::printf("\nThe margin (--margin, default %g mm) is kept free on every side: a part must fit\n"
+                "the volume less twice the margin. Without --printer or --build-volume: %g mm cube.\n",
+                kDefaultMarginMm, kDefaultBuildVolumeMm);
+    return 0;
+  }
   if (opts.version) {
     std::cout << "interlock " << INTERLOCK_VERSION << "\n";
     return 0;

@@ -16,6 +16,8 @@ struct Parser {
   bool no_deform = false;
   bool no_seams = false;
   std::string build_volume;
+  std::string printer;
+  double margin = kDefaultMarginMm;
   std::string csg = "auto";
 
   Parser() {
@@ -42,6 +44,8 @@ struct Parser {
     app.add_option("--parts", p.extraction.parts);
     app.add_option("--group-size", p.extraction.group_size);
     app.add_option("--build-volume", build_volume);
+    app.add_option("--printer", printer);
+    app.add_option("--margin", margin);
     app.add_option("--time-limit", p.extraction.time_limit_s);
     app.add_flag("--no-seams", no_seams);
     app.add_option("--clearance", p.solids.clearance_mm);
@@ -116,10 +120,35 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   if (po.extraction.group_size < 3 || po.extraction.group_size > 16) return bad("--group-size must be between 3 and 16");
   if (!std::isfinite(po.extraction.time_limit_s) || po.extraction.time_limit_s <= 0)
     return bad("--time-limit must be a positive number of seconds");
-  if (!p.build_volume.empty()) {
+  // The build volume: a printer preset, a custom size, or the default; less the margin on
+  // every side. "--printer none" runs without a limit.
+  if (p.printer == "list") {
+    opts.list_printers = true;
+    return opts;
+  }
+  if (!std::isfinite(p.margin) || p.margin < 0) return bad("--margin must be a number of mm, 0 or more");
+  if (!p.printer.empty() && !p.build_volume.empty()) return bad("give --printer or --build-volume, not both");
+  BuildVolumeSource& src = po.build_volume_source;
+  if (p.printer == "none") {
+    src = {};
+  } else if (!p.printer.empty()) {
+    const PrinterPreset* preset = find_printer(p.printer);
+    if (!preset) return bad("unknown printer '" + p.printer + "' (see --printer list, or give --build-volume XxYxZ)");
+    src = {preset->name, preset->volume_mm, p.margin};
+  } else if (!p.build_volume.empty()) {
     auto v = parse_build_volume(p.build_volume);
     if (!v) return bad("--build-volume must be XxYxZ in mm, e.g. 250x210x220 (got '" + p.build_volume + "')");
-    po.build_volume_mm = *v;
+    src = {"custom", *v, p.margin};
+  } else {
+    src = {"default", {kDefaultBuildVolumeMm, kDefaultBuildVolumeMm, kDefaultBuildVolumeMm}, p.margin};
+  }
+  if (!src.printer.empty()) {
+    for (int a = 0; a < 3; ++a) {
+      po.build_volume_mm[size_t(a)] = src.printer_mm[size_t(a)] - 2 * src.margin_mm;
+      if (po.build_volume_mm[size_t(a)] <= 0)
+        return bad("--margin " + std::to_string(src.margin_mm) + " mm on each side leaves no room in the build volume (" +
+                   std::to_string(src.printer_mm[size_t(a)]) + " mm along one axis)");
+    }
   }
   if (!std::isfinite(po.solids.clearance_mm) || po.solids.clearance_mm < 0)
     return bad("--clearance must be a number of mm, 0 or more");

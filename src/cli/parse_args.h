@@ -18,6 +18,7 @@ struct CliOptions {
   bool check = false;  ///< load, validate, print the input report, stop
   bool json = false;   ///< report as JSON on stdout
   bool quiet = false;  ///< no warnings or progress on stderr
+  bool list_printers = false;  ///< --printer list: print the presets and stop
   PipelineOptions pipeline;  ///< input path and every stage's options
 };
 

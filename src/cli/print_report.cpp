@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <string>
 
+#include "interlock/assembly_steps.h"
+
 namespace interlock::cli {
 namespace {
 
@@ -59,6 +61,18 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
       << " weak, " << r.shape_edges[0] << " none\n";
   out << "saliency     eps " << fixed(r.saliency.epsilon_mm, 4) << " mm on " << r.saliency.evaluated_vertices
       << " vertices; " << r.saliency_edges << " boundary voxel pairs, " << r.strong_saliency_edges << " strongly salient\n";
+  const BuildVolumeSource& bv = r.build_volume_source;
+  if (r.build_volume_mm[0] > 0) {
+    out << "build volume " << fixed(r.build_volume_mm[0], 1) << " x " << fixed(r.build_volume_mm[1], 1) << " x "
+        << fixed(r.build_volume_mm[2], 1) << " mm per part";
+    if (!bv.printer.empty())
+      out << " (" << (bv.printer == "default" ? "the default, no --printer given: " : bv.printer == "custom" ? "--build-volume " : bv.printer + ": ")
+          << fixed(bv.printer_mm[0], 0) << " x " << fixed(bv.printer_mm[1], 0) << " x " << fixed(bv.printer_mm[2], 0)
+          << " mm less a " << fixed(bv.margin_mm, 1) << " mm margin on each side)";
+    out << "\n";
+  } else {
+    out << "build volume none (no limit on the part size)\n";
+  }
   if (r.has_parts) {
     const PartLayout& layout = r.parts.layout;
     std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
@@ -90,6 +104,13 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
           << fixed(box.y, 1) << " x " << fixed(box.z, 1) << " mm, " << p.mesh.triangles.size() << " triangles, "
           << (dir >= 0 ? std::string("removed along ") + direction_name(dir) : std::string("the base, stays last")) << " ("
           << p.method << ")\n";
+    }
+    out << "assembly    ";
+    int step = 0;
+    for (const AssemblyStep& st : assembly_steps(r.parts.layout, r.part_files))
+    {
+      out << (step == 0 ? " " : "             ");
+      out << ++step << ". " << st.text << "\n";
     }
     if (r.written) out << "written      " << r.part_files.size() << " STL files and assembly.json in " << r.output_dir << "\n";
     else out << "written      nothing (no -o DIR given)\n";

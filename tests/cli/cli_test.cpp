@@ -126,6 +126,66 @@ TEST(Cli, RunReportsVoxelizationAsJsonAndDumpsFiles) {
   EXPECT_EQ(j1.dump(), j2.dump());
 }
 
+TEST(Cli, PrinterPresetsMarginAndTheDefaultBuildVolume) {
+  test::CommandResult r = run_interlock({"--printer", "list"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("mk4        Prusa MK4 / MK4S               250 x 210 x 220"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ender3"), std::string::npos);
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  r = run_interlock({d.file("t.stl"), "--printer", "nope"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("unknown printer 'nope'"), std::string::npos) << r.err;
+  r = run_interlock({d.file("t.stl"), "--printer", "mini", "--build-volume", "100x100x100"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
+  r = run_interlock({d.file("t.stl"), "--build-volume", "9x100x100"});  // 5 mm each side of 9 mm
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("leaves no room"), std::string::npos) << r.err;
+  // No printer option: a 180 mm cube less 5 mm each side; the 208 mm torus must be cut so
+  // that every part fits 170 mm, and the report says where the volume came from.
+  r = run_interlock({d.file("t.stl"), "--scale", "2", "--resolution", "16", "--parts", "6", "-o", d.file("out")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("build volume 170.0 x 170.0 x 170.0 mm per part (the default, no --printer given"),
+            std::string::npos)
+      << r.out;
+  std::ifstream in(d.file("out/assembly.json"));
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["build_volume"]["printer"], "default");
+  EXPECT_EQ(j["build_volume"]["usable_mm"][0], 170.0);
+  for (const auto& part : j["parts"]) {
+    std::array<double, 3> size{};
+    for (int a = 0; a < 3; ++a) size[size_t(a)] = part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>();
+    EXPECT_LE(*std::max_element(size.begin(), size.end()), 170.0);
+  }
+  EXPECT_GT(j["input"]["sha256"].get<std::string>().size(), 0u);
+  // Assembly: the base first, the key last, each inserted against its removal direction.
+  const auto& steps = j["assembly_steps"];
+  ASSERT_EQ(steps.size(), 6u);
+  EXPECT_EQ(steps[0]["action"], "place");
+  EXPECT_EQ(steps[0]["part"], 6);
+  for (size_t i = 1; i < 6; ++i) {
+    const int part = steps[i]["part"];
+    EXPECT_EQ(part, int(6 - i));
+    const std::string removal = j["parts"][size_t(part - 1)]["removal_direction"];
+    std::string insert = steps[i]["direction"];
+    EXPECT_EQ(insert.substr(1), removal.substr(1));
+    EXPECT_NE(insert[0], removal[0]);
+    EXPECT_FALSE(steps[i]["touches"].empty());
+  }
+  EXPECT_NE(steps[5]["text"].get<std::string>().find("(the key"), std::string::npos);
+  // A preset without margin is the slicer's volume itself.
+  test::write_binary_stl(d.file("b.stl"), test::make_box({0, 0, 0}, {100, 60, 40}));
+  r = run_interlock({d.file("b.stl"), "--printer", "MK4", "--margin", "0", "--resolution", "10", "--parts", "3", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto k = nlohmann::json::parse(r.out);
+  EXPECT_EQ(k["build_volume"]["printer"], "mk4");
+  EXPECT_EQ(k["build_volume"]["usable_mm"], nlohmann::json::parse("[250.0, 210.0, 220.0]"));
+  r = run_interlock({d.file("b.stl"), "--printer", "none", "--resolution", "10", "--parts", "3", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["build_volume"]["usable_mm"].is_null());
+}
+
 TEST(Cli, VersionExitsWith0) {
   test::CommandResult r = run_interlock({"--version"});
   EXPECT_EQ(r.exit_code, 0);
@@ -217,7 +277,7 @@ TEST(Cli, NoSolutionExitsWith3AndAHint) {
   test::TempDir d;
   test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
   // A 4 mm build volume holds no voxel of a 5 mm grid.
-  test::CommandResult r = run_interlock({d.file("t.stl"), "--resolution", "24", "--build-volume", "4x4x4"});
+  test::CommandResult r = run_interlock({d.file("t.stl"), "--resolution", "24", "--build-volume", "4x4x4", "--margin", "0"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("build volume is too small"), std::string::npos) << r.err;
   // 30 parts in a thin ring cannot all be locked: exit 3 with advice, quickly.
