@@ -20,6 +20,9 @@ void expect_extracts(const std::array<int, 3>& dims, const std::vector<uint8_t>&
     o.group_size = group_size;
     o.seed = seed;
     o.build_volume = build_volume;
+    // The seeded search ends by its restart count, not the clock: a loaded or sanitized
+    // machine takes longer for the same result (CI under ASan ran out of 20 s once).
+    o.time_limit_s = 600;
     auto r = extract_parts(dims, domain, o);
     ASSERT_TRUE(r) << "seed " << seed << ": " << r.error().message;
     const PartLayout& layout = r.value().layout;
