@@ -41,6 +41,7 @@ add_library(interlock_core STATIC
   stages/balance_parts.cpp
   stages/assembly_file.cpp
   stages/assembly_steps.cpp
+  stages/print_orientation.cpp
   stages/attach_boundary.cpp
   stages/refine_seams.cpp
   stages/deform_fragments.cpp

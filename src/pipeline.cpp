@@ -134,18 +134,30 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   }
 
   // 7-9. Interlocking parts, boundary voxels attached, verified (make_parts below).
-  if (Status st = make_parts(r, options, done); !st) return st.error();
-  if (!options.dump_dir.empty()) {
-    Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);
-    if (!st) return st.error();
-  }
-  if (options.stop_before_csg) {
-    r.peak_rss_kib = peak_rss_kib();
-    return r;
-  }
-
   // 11-12. Clearance on the voxel solids, CSG with the deformed model, every part checked.
-  if (Status st = make_geometry(r, options, done); !st) return st.error();
+  //    A part whose CSG result is not clean (two pieces where a thin neck of the model
+  //    crossed its voxels, say) sends the run back to make other parts, twice at most.
+  PipelineOptions attempt = options;
+  for (int retry = 0;; ++retry) {
+    if (Status st = make_parts(r, attempt, done); !st) return st.error();
+    if (!options.dump_dir.empty()) {
+      Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);
+      if (!st) return st.error();
+    }
+    if (options.stop_before_csg) {
+      r.peak_rss_kib = peak_rss_kib();
+      return r;
+    }
+    const size_t warnings = r.warnings.size();
+    Status st = make_geometry(r, attempt, done);
+    if (st) break;
+    if (retry == kGeometryRetries || st.error().code != ErrorCode::GeometryFailure) return st.error();
+    r.warnings.resize(warnings);
+    r.part_files.clear();
+    r.warnings.push_back("the parts made first failed the CSG checks (" + st.error().message +
+                         "); made other parts (" + std::to_string(retry + 1) + ")");
+    attempt.grid.seed += 0x51ed270b27e4d1a5ull;  // only the part search uses the seed from here on
+  }
 
   // 13. The output folder: part_NN.stl in assembled position, assembly.json; all or nothing.
   if (!options.output_dir.empty()) {
@@ -155,6 +167,9 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
     for (int k = 1; k <= r.parts.layout.part_count; ++k)
       files.push_back({r.part_files[size_t(k - 1)],
                        io::binary_stl(r.cut.parts[size_t(k - 1)].mesh, "interlock part " + std::to_string(k))});
+    for (int k = 1; k <= r.parts.layout.part_count; ++k)
+      files.push_back({"print/" + r.part_files[size_t(k - 1)],
+                       io::binary_stl(r.print_poses[size_t(k - 1)].mesh, "interlock part " + std::to_string(k) + " print pose")});
     files.push_back({"assembly.json", assembly_document(r, options) + "\n"});
     if (Status st = write_output_folder(options.output_dir, files, options.force); !st) return st.error();
     r.written = true;

@@ -66,6 +66,21 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
     }
     r.part_files.push_back(part_file_name(k, layout.part_count));
   }
+  // Print poses: each part turned (axis-aligned) to rest on its largest flat face, on the
+  // bed's corner, within the build volume; checked as its STL will hold it.
+  r.print_poses.clear();
+  for (int k = 1; k <= layout.part_count; ++k) {
+    PrintPose pose = orient_for_print(r.cut.parts[size_t(k - 1)].mesh, options.build_volume_mm);
+    if (!pose.fits)
+      return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " fits the build volume in no print pose");
+    pose.mesh = round_to_float(pose.mesh);
+    int repairs = 0;
+    const std::string defect = settle_rounded_mesh(pose.mesh, repairs);
+    if (!defect.empty())
+      return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " in its print pose: " + defect);
+    r.cut.rounding_repairs += repairs;
+    r.print_poses.push_back(std::move(pose));
+  }
   const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
   if (c == 0 && std::abs(loss) > 1e-4 * r.cut.model_volume_mm3)
     r.warnings.push_back("the parts' volumes differ from the model's by " +

@@ -95,7 +95,7 @@ nlohmann::ordered_json timings_object(const PipelineResult& r, bool zero) {
   nlohmann::ordered_json timings = nlohmann::ordered_json::object();
   double total = 0;
   for (const StageTime& t : r.timings) {
-    timings[t.stage] = zero ? 0.0 : t.seconds;
+    timings[t.stage] = zero ? 0.0 : timings.value(t.stage, 0.0) + t.seconds;  // a stage run twice adds up
     total += t.seconds;
   }
   timings["total"] = zero ? 0.0 : total;
@@ -163,6 +163,16 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
       p["bbox_mm"] = {{cut.bbox.min.x, cut.bbox.min.y, cut.bbox.min.z}, {cut.bbox.max.x, cut.bbox.max.y, cut.bbox.max.z}};
       p["triangles"] = cut.mesh.triangles.size();
       p["csg"] = cut.method;
+      if (size_t(k - 1) < r.print_poses.size()) {
+        const PrintPose& pose = r.print_poses[size_t(k - 1)];
+        const Box3 pb = bounding_box(pose.mesh.vertices);
+        p["print"] = {{"file", "print/" + r.part_files[size_t(k - 1)]},
+                      {"rotation", pose.rotation},
+                      {"translation_mm", {pose.translation.x, pose.translation.y, pose.translation.z}},
+                      {"on_bed", direction_name(pose.down)},
+                      {"bed_area_mm2", pose.bed_area_mm2},
+                      {"size_mm", {pb.size().x, pb.size().y, pb.size().z}}};
+      }
     }
     parts.push_back(p);
   }

@@ -22,6 +22,7 @@ add_executable(interlock_unit_tests
   unit/verify_interlocking_test.cpp
   unit/material_boxes_test.cpp
   unit/assembly_steps_test.cpp
+  unit/print_orientation_test.cpp
   unit/extract_parts_test.cpp
   unit/attach_boundary_test.cpp
   unit/refine_seams_test.cpp

@@ -49,6 +49,11 @@ std::string part_mesh_defect(const TriMesh& mesh);
 /// that lose a corner in the merge.
 TriMesh round_to_float(const TriMesh& mesh);
 
+/// A float32-rounded mesh made fit for an STL file: checked (part_mesh_defect), folds the
+/// rounding made repaired locally (counted in `repairs`) and checked again. The remaining
+/// defect, empty when clean.
+std::string settle_rounded_mesh(TriMesh& mesh, int& repairs);
+
 /// `sliver_mm3`: a cut that falls apart into one piece and crumbs smaller than this (a thin
 /// fin of the model clipped at a seam) keeps the piece; the crumbs are counted in the
 /// report. A second piece any larger fails the part.

@@ -22,6 +22,7 @@
 #include "interlock/load_mesh.h"
 #include "interlock/material_boxes.h"
 #include "interlock/mesh_saliency.h"
+#include "interlock/print_orientation.h"
 #include "interlock/printers.h"
 #include "interlock/part_solids.h"
 #include "interlock/refine_seams.h"
@@ -101,6 +102,7 @@ struct PipelineResult {
   int64_t split_vertices = 0;  ///< diagonal contacts split in the part solids
   std::string input_sha256;
   std::vector<std::string> part_files;  ///< names in the output folder, index k-1
+  std::vector<PrintPose> print_poses;   ///< each part turned for printing (print/part_NN.stl), index k-1
   bool written = false;        ///< the output folder was written
   std::string output_dir;      ///< where
 };
@@ -136,6 +138,8 @@ Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& m
                                                   int margin = kBoundaryMarginVoxels);
 /// The whole build volume in voxels (what a finished part must fit); all 0 when none.
 std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double voxel_size);
+/// Times the parts are made again when their CSG results fail the checks.
+constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.
 constexpr int kAttachTries = 8;
 /// Peak resident set size of this process so far, KiB (0 where unknown).

@@ -6,6 +6,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -168,6 +169,17 @@ Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>
     PMP::isotropic_remeshing(selection, edge_length, m, CGAL::parameters::number_of_iterations(iterations));
   } catch (const std::exception& e) {
     return make_error(ErrorCode::GeometryFailure, std::string("remeshing failed: ") + e.what());
+  }
+  // Where fine input triangles meet the coarser target (a finely tessellated input), the
+  // remesher can leave zero-area faces (seen on a 1M-triangle Buddha head): collapse them.
+  bool degenerate = false;
+  for (auto f : m.faces()) degenerate = degenerate || PMP::is_degenerate_triangle_face(f, m);
+  if (degenerate) {
+    PMP::remove_degenerate_faces(m);
+    m.collect_garbage();
+    for (auto f : m.faces())
+      if (PMP::is_degenerate_triangle_face(f, m))
+        return make_error(ErrorCode::GeometryFailure, "remeshing left degenerate faces");
   }
   m.collect_garbage();
   if (!CGAL::is_closed(m)) return make_error(ErrorCode::GeometryFailure, "remeshing opened the surface");

@@ -128,23 +128,28 @@ Result<Checked> checked(Result<TriMesh> cut, double sliver_mm3) {
   Checked c;
   c.mesh = round_to_float(cut.value());
   if (sliver_mm3 > 0) drop_slivers(c, sliver_mm3);
-  std::string defect = part_mesh_defect(c.mesh);
-  // Rounding to float32 can fold a needle triangle of the cut (edges of a micrometre, its
-  // apex almost on the opposite edge) over its neighbour. CGAL's local repair removes the
-  // fold and refills the patch (a few faces, well below a tenth of a millimetre); the
-  // result is rounded and checked again.
-  for (int round = 0; round < 2 && defect == "self-intersecting"; ++round) {
-    auto repaired = cgal::repair_self_intersections(c.mesh);
-    if (!repaired) break;
-    c.mesh = round_to_float(repaired.value().mesh);
-    ++c.repairs;
-    defect = part_mesh_defect(c.mesh);
-  }
+  const std::string defect = settle_rounded_mesh(c.mesh, c.repairs);
   if (!defect.empty()) return make_error(ErrorCode::Internal, defect);
   return c;
 }
 
 }  // namespace
+
+std::string settle_rounded_mesh(TriMesh& mesh, int& repairs) {
+  std::string defect = part_mesh_defect(mesh);
+  // Rounding to float32 can fold a needle triangle of the cut (edges of a micrometre, its
+  // apex almost on the opposite edge) over its neighbour. CGAL's local repair removes the
+  // fold and refills the patch (a few faces, well below a tenth of a millimetre); the
+  // result is rounded and checked again.
+  for (int round = 0; round < 2 && defect == "self-intersecting"; ++round) {
+    auto repaired = cgal::repair_self_intersections(mesh);
+    if (!repaired) break;
+    mesh = round_to_float(repaired.value().mesh);
+    ++repairs;
+    defect = part_mesh_defect(mesh);
+  }
+  return defect;
+}
 
 Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& solids, CsgMethod method,
                             double sliver_mm3) {

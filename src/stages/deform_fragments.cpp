@@ -197,7 +197,7 @@ void mark_around(const GridSpec& spec, int64_t cell, std::vector<uint8_t>& marks
 /// replaces them with regular triangles.
 /// Cells already remeshed (`done`) are skipped: their triangles are regular already.
 std::vector<int32_t> faces_to_remesh(const TriMesh& mesh, const GridSpec& spec, const std::vector<CellIndex>& cells,
-                                     std::vector<uint8_t>& done) {
+                                     std::vector<uint8_t>& done, double target_edge) {
   std::vector<uint8_t> near(size_t(spec.cell_count()), 0);
   for (CellIndex c : cells) mark_around(spec, c, near);
   bool any = false;
@@ -206,7 +206,26 @@ std::vector<int32_t> faces_to_remesh(const TriMesh& mesh, const GridSpec& spec, 
     any = any || near[c];
     done[c] = done[c] || near[c];
   }
-  return any ? faces_in_marked_cells(mesh, spec, near) : std::vector<int32_t>{};
+  if (!any) return {};
+  // A surface already four times finer than the target (most faces' longest edge below a
+  // quarter of it) is left as it is: a finely tessellated input (a 1M-triangle Buddha
+  // head) needs no remeshing for Eq. (1), and the remesher would coarsen it, leaving
+  // needles that later break the CSG. (A selection of only the coarse faces scattered
+  // among fine ones makes CGAL's remesher throw: it is all or nothing.)
+  std::vector<int32_t> out = faces_in_marked_cells(mesh, spec, near);
+  const double fine2 = 0.25 * 0.25 * target_edge * target_edge;
+  size_t fine = 0;
+  for (int32_t f : out) {
+    const auto& t = mesh.triangles[size_t(f)];
+    double longest = 0;
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 d = mesh.vertices[size_t(t[size_t(e)])] - mesh.vertices[size_t(t[size_t((e + 1) % 3)])];
+      longest = std::max(longest, dot(d, d));
+    }
+    fine += longest < fine2;
+  }
+  if (2 * fine > out.size()) out.clear();
+  return out;
 }
 
 /// Faces incident to each vertex (CSR), for the faces around a moved region.
@@ -292,7 +311,7 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
     rep.rounds = round + 1;
     // Fine, regular triangles around the voxels to fix, so Eq. (1) moves only local surface.
     Stopwatch watch;
-    const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, pending, remeshed_cells);
+    const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, pending, remeshed_cells, target_edge);
     if (!coarse.empty()) {
       auto remeshed = cgal::remesh_isotropic(mesh, coarse, target_edge, options.remesh_iterations);
       if (!remeshed) return remeshed.error();

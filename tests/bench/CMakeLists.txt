@@ -21,3 +21,5 @@ interlock_bench_tool(interlock_extract_sweep extract_sweep.cpp)
 interlock_bench_tool(interlock_end_to_end end_to_end.cpp)
 
 interlock_bench_tool(interlock_paper_table1 paper_table1.cpp)
+
+interlock_bench_tool(interlock_refine_mesh refine_mesh.cpp)

@@ -63,9 +63,8 @@ TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
   // The folder: the verifier passes on what was written.
   auto assembly = read_assembly(p.output_dir);
   ASSERT_TRUE(assembly) << assembly.error().message;
-  VerifyOptions v;
+  VerifyOptions v;  // the build volume is checked on the part files below
   v.group_size = assembly.value().group_size;
-  v.build_volume = full_build_volume(assembly.value().build_volume_mm, assembly.value().voxel_size_mm);
   const VerifyReport verified = verify_interlocking(assembly.value().layout, v);
   ASSERT_TRUE(verified.ok) << verified.failures[0].message;
   ASSERT_EQ(int(assembly.value().part_files.size()), GetParam().parts);
@@ -85,6 +84,17 @@ TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
     std::sort(size.begin(), size.end());
     EXPECT_LE(size[2], 190.0) << f;
     sum += part.value().report.volume_mm3;
+    // The print pose: the same solid, turned, on the bed's corner, within x, y, z as given.
+    auto print = load_mesh(p.output_dir + "/print/" + f, strict);
+    ASSERT_TRUE(print) << "print/" << f << ": " << print.error().message;
+    EXPECT_EQ(print.value().report.verdict, "ok") << f;
+    EXPECT_NEAR(print.value().report.volume_mm3, part.value().report.volume_mm3, 1e-6 * part.value().report.volume_mm3);
+    const Box3 pb = print.value().report.bbox_mm;
+    EXPECT_NEAR(pb.min.z, 0, 1e-9) << f;
+    EXPECT_NEAR(pb.min.x, 0, 1e-9) << f;
+    EXPECT_LE(pb.max.x, 190.0 + 1e-6);
+    EXPECT_LE(pb.max.y, 190.0 + 1e-6);
+    EXPECT_LE(pb.max.z, 190.0 + 1e-6);
   }
   // Volumes: the parts hold the model less the clearance, and the clearance takes no more
   // than a 0.2 mm slab per mating voxel face (plus edge notches: one more face's worth).
@@ -126,14 +136,18 @@ TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
     ASSERT_TRUE(run) << run.error().message;
   }
   std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(tmp.file("a"))) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  ASSERT_EQ(names.size(), 7u);  // six parts and assembly.json
-  for (const std::string& n : names) {
-    ASSERT_TRUE(std::filesystem::exists(tmp.file("b/" + n))) << n;
+  const auto files_in = [&](const std::string& root) {
+    std::vector<std::string> found;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(root))
+      if (e.is_regular_file()) found.push_back(std::filesystem::relative(e.path(), root).string());
+    std::sort(found.begin(), found.end());
+    return found;
+  };
+  names = files_in(tmp.file("a"));
+  ASSERT_EQ(names.size(), 13u);  // six parts, six in print pose, assembly.json
+  EXPECT_EQ(files_in(tmp.file("b")), names);
+  for (const std::string& n : names)
     EXPECT_TRUE(slurp(tmp.file("a/" + n)) == slurp(tmp.file("b/" + n))) << n << " differs";
-  }
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(tmp.file("b")), std::filesystem::directory_iterator()), 7);
 }
 
 }  // namespace
