@@ -54,6 +54,19 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   // 1. Load and check the input (closed, oriented, no self-intersections; mm).
   INTERLOCK_TRY(LoadedMesh loaded, load_mesh(options.input, options.load));
   r.input = loaded.report;
+  // A size no printer has: a unit or scale mistake (float32 STL coordinates lose the
+  // geometry far beyond 100 m; below 1 mm no voxel holds a clearance).
+  {
+    const Vec3 s = r.input.bbox_mm.size();
+    const double longest = std::max({s.x, s.y, s.z});
+    if (!(longest >= kMinModelMm && longest <= kMaxModelMm)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3g", longest);
+      return make_error(ErrorCode::InvalidInput,
+                        r.input.path + ": the model is " + buf + " mm across after --unit and --scale; interlock works on " +
+                            "models from 1 mm to 100 m (check --unit and --scale)");
+    }
+  }
   done("load");
 
   // 2-3. Voxel size and placement with the fewest undesired partial voxels; K-subdivided

@@ -138,6 +138,9 @@ Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& m
                                                   int margin = kBoundaryMarginVoxels);
 /// The whole build volume in voxels (what a finished part must fit); all 0 when none.
 std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double voxel_size);
+/// The longest side a model may have, in mm after --unit and --scale (else exit 2).
+constexpr double kMinModelMm = 1;
+constexpr double kMaxModelMm = 1e5;
 /// Times the parts are made again when their CSG results fail the checks.
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.
