@@ -1,7 +1,8 @@
-# batch.mk — interlock over every model in a folder, one output folder per model.
+# batch.mk — interlock over every model in one or more folders, one output folder per model.
 #
 #   make -j2 -f scripts/batch.mk MODELS=../shared/data/models OUT=out/batch \
 #        ARGS="--build-volume 180x180x180 --parts 8"
+#   make -j2 -f scripts/batch.mk MODELS="../shared/data/models ../shared/data/bad" ARGS="--longest 200"
 #
 # Each model's run writes OUT/<name>/ (its parts and assembly.json) and OUT/<name>.log
 # (the summary and any error); a failing model costs one line in the table, never the
@@ -13,7 +14,7 @@ INTERLOCK ?= build/src/interlock
 ARGS ?=
 EXTS := stl obj off ply glb gltf
 
-inputs := $(sort $(foreach e,$(EXTS),$(wildcard $(MODELS)/*.$(e))))
+inputs := $(sort $(foreach d,$(MODELS),$(foreach e,$(EXTS),$(wildcard $(d)/*.$(e)))))
 names := $(foreach f,$(inputs),$(subst .,_,$(notdir $(f))))
 stamps := $(addprefix $(OUT)/,$(addsuffix .status,$(names)))
 

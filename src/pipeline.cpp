@@ -151,8 +151,24 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   //    A part whose CSG result is not clean (two pieces where a thin neck of the model
   //    crossed its voxels, say) sends the run back to make other parts, twice at most.
   PipelineOptions attempt = options;
+  if (options.auto_parts) attempt.extraction.parts = smallest_part_count(r, options);
   for (int retry = 0;; ++retry) {
-    if (Status st = make_parts(r, attempt, done); !st) return st.error();
+    // 7'. Without --parts: the smallest count (from the build volume's lower bound up) for
+    //     which every part fits; each count gets a share of the time limit.
+    for (;;) {
+      PipelineOptions try_n = attempt;
+      if (options.auto_parts) try_n.extraction.time_limit_s = options.extraction.time_limit_s / kAutoPartsShare;
+      Status st = make_parts(r, try_n, done);
+      if (options.auto_parts) r.counts_tried.push_back({attempt.extraction.parts, st ? "ok" : st.error().message});
+      if (st) break;
+      if (!options.auto_parts || st.error().code != ErrorCode::NoSolution ||
+          attempt.extraction.parts >= options.max_auto_parts)
+        return options.auto_parts ? make_error(st.error().code, st.error().message + " (automatic part count: tried " +
+                                                                    std::to_string(r.counts_tried.front().parts) + " to " +
+                                                                    std::to_string(attempt.extraction.parts) + ")")
+                                  : st.error();
+      ++attempt.extraction.parts;
+    }
     if (!options.dump_dir.empty()) {
       Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);
       if (!st) return st.error();
@@ -191,6 +207,19 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   }
   r.peak_rss_kib = peak_rss_kib();
   return r;
+}
+
+int smallest_part_count(const PipelineResult& r, const PipelineOptions& options) {
+  // A lower bound: the parts' boxes must cover the model's, so at least the ratio of the
+  // volumes of the two boxes (sorted sides against sorted limits), and 2.
+  if (options.build_volume_mm[0] <= 0) return options.extraction.parts;  // no limit: the default count
+  const Vec3 s = r.input.bbox_mm.size();
+  std::array<double, 3> e{s.x, s.y, s.z}, w = options.build_volume_mm;
+  std::sort(e.begin(), e.end());
+  std::sort(w.begin(), w.end());
+  double ratio = 1;
+  for (int a = 0; a < 3; ++a) ratio *= std::max(1.0, e[size_t(a)] / w[size_t(a)]);
+  return std::clamp(int(std::ceil(ratio - 1e-9)), 2, options.max_auto_parts);
 }
 
 Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {

@@ -72,6 +72,7 @@ nlohmann::ordered_json options_object(const PipelineOptions& o) {
   using nlohmann::ordered_json;
   return {{"unit", unit_name(o.load.unit)},
           {"scale", o.load.scale},
+          {"longest_mm", o.load.fit_longest_mm > 0 ? nlohmann::ordered_json(o.load.fit_longest_mm) : nlohmann::ordered_json(nullptr)},
           {"repair", o.load.repair},
           {"resolution", o.grid.voxel_size_mm > 0 ? ordered_json(nullptr) : ordered_json(o.grid.resolution)},
           {"voxel_size_mm", o.grid.voxel_size_mm > 0 ? ordered_json(o.grid.voxel_size_mm) : ordered_json(nullptr)},
@@ -82,7 +83,7 @@ nlohmann::ordered_json options_object(const PipelineOptions& o) {
           {"internal_min_volume", o.classify.internal_min_volume},
           {"tiny_contact", o.classify.tiny_contact},
           {"deform", o.deform.enabled},
-          {"parts", o.extraction.parts},
+          {"parts", o.auto_parts ? nlohmann::ordered_json("auto") : nlohmann::ordered_json(o.extraction.parts)},
           {"group_size", o.extraction.group_size},
           {"build_volume_mm", o.build_volume_mm},
           {"time_limit_s", o.extraction.time_limit_s},
@@ -134,6 +135,12 @@ nlohmann::ordered_json steps_array(const PipelineResult& r) {
   return steps;
 }
 
+nlohmann::ordered_json part_count_object(const PipelineResult& r) {
+  nlohmann::ordered_json tried = nlohmann::ordered_json::array();
+  for (const auto& t : r.counts_tried) tried.push_back({{"parts", t.parts}, {"outcome", t.outcome}});
+  return {{"automatic", !r.counts_tried.empty()}, {"parts", r.has_parts ? r.parts.layout.part_count : 0}, {"tried", tried}};
+}
+
 nlohmann::ordered_json build_volume_object(const PipelineResult& r) {
   const BuildVolumeSource& b = r.build_volume_source;
   return {{"usable_mm", r.build_volume_mm[0] > 0 ? nlohmann::ordered_json(r.build_volume_mm) : nlohmann::ordered_json(nullptr)},
@@ -179,9 +186,11 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   ordered_json j;
   j["format"] = base["format"];
   j["version"] = base["version"];
-  j["input"] = {{"path", r.input.path}, {"sha256", r.input_sha256}, {"unit", unit_name(o.load.unit)}, {"scale", o.load.scale}};
+  j["input"] = {{"path", r.input.path}, {"sha256", r.input_sha256}, {"unit", unit_name(o.load.unit)}, {"scale", o.load.scale},
+                {"mm_per_unit", r.input.unit_mm}};
   j["build_volume_mm"] = base["build_volume_mm"];
   j["build_volume"] = build_volume_object(r);
+  j["part_count"] = part_count_object(r);
   j["grid"] = base["grid"];
   j["labels"] = base["labels"];
   j["solid"] = base["solid"];
@@ -239,6 +248,7 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"max_displacement_mm", d.max_displacement_mm},
         {"max_displacement_voxels", d.max_displacement_voxels}}},
       {"build_volume", build_volume_object(r)},
+      {"part_count", part_count_object(r)},
       {"parts", parts_object(r)},
       {"assembly_steps", steps_array(r)},
       {"geometry", geometry_object(r)},

@@ -29,6 +29,9 @@ std::optional<LengthUnit> parse_unit(const std::string& text);
 struct LoadOptions {
   LengthUnit unit = LengthUnit::Millimetre;  ///< the unit the file's coordinates are in
   double scale = 1.0;                        ///< extra uniform factor applied after the unit
+  /// When > 0: instead of unit and scale, scale the model so that its longest bounding-box
+  /// side is this many mm (--longest).
+  double fit_longest_mm = 0;
   bool repair = true;                        ///< repair small local self-intersections
   /// Repair only when the self-intersecting faces are at most this fraction of all faces
   /// (and at most kMaxRepairFaces): a fold of a few triangles is a local accident worth

@@ -48,6 +48,10 @@ struct PipelineOptions {
   std::string output_dir;            ///< -o: where the parts and assembly.json go; empty = write nothing
   bool force = false;                ///< replace an existing output folder (after success)
   bool reproducible = false;         ///< timings in assembly.json written as 0 (byte-identical folders)
+  /// No --parts: the smallest part count from a lower bound up to max_auto_parts for which
+  /// every part fits the build volume (extraction.parts is then ignored).
+  bool auto_parts = false;
+  int max_auto_parts = 30;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
@@ -93,6 +97,11 @@ struct PipelineResult {
   AttachReport attach;
   SeamReport seams;
   int attach_tries = 0;         ///< sets of parts made until every boundary voxel was placed
+  struct CountTried {
+    int parts = 0;
+    std::string outcome;  ///< "ok" or the reason it failed
+  };
+  std::vector<CountTried> counts_tried;  ///< the automatic part count's attempts, in order
   int boundary_margin_voxels = 0;  ///< room per axis the internal parts left for boundary voxels
   VerifyReport verification;  ///< the independent check of the layout the run keeps
   // Geometry (absent with stop_before_csg).
@@ -141,6 +150,10 @@ std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double vox
 /// The longest side a model may have, in mm after --unit and --scale (else exit 2).
 constexpr double kMinModelMm = 1;
 constexpr double kMaxModelMm = 1e5;
+/// The automatic part count's first guess (a lower bound from the boxes' volumes).
+int smallest_part_count(const PipelineResult& r, const PipelineOptions& options);
+/// Each count the automatic part count tries gets time_limit / this.
+constexpr double kAutoPartsShare = 4;
 /// Times the parts are made again when their CSG results fail the checks.
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.

@@ -55,6 +55,10 @@ OPTIONS
     --scale FACTOR
         Uniform scale applied after the unit conversion. Positive number. Default: 1.
 
+    --longest MM
+        Scale the model so that its longest bounding-box side is MM millimetres (instead
+        of --unit and --scale): "--longest 300" makes any model 300 mm long.
+
     --no-repair
         Treat self-intersections as errors instead of repairing small ones.
 
@@ -131,7 +135,11 @@ OPTIONS
 
   Interlocking parts (paper section 5, after Song, Fu, Cohen-Or 2012)
     --parts N
-        Number of parts. 2 to 1000. Default: 6. The parts are made from the internal voxels
+        Number of parts. 2 to 1000. Default: automatic: the smallest count for which every
+        part fits the build volume, tried from a lower bound (the volume of the model's box
+        over the printer's, at least 2) upwards to 30, each count with a quarter of
+        --time-limit; the report lists the counts tried. Without a build volume
+        (--printer none): 6. The parts are made from the internal voxels
         and numbered in disassembly order: part 1 (the key) comes out first, then part 2,
         and so on; each leaves in one straight move along its own direction.
 

@@ -31,6 +31,7 @@ struct Parser {
     PipelineOptions& p = opts.pipeline;
     app.add_option("--unit", unit);
     app.add_option("--scale", p.load.scale);
+    app.add_option("--longest", p.load.fit_longest_mm);
     app.add_flag("--no-repair", no_repair);
     app.add_option("--resolution", p.grid.resolution);
     app.add_option("--voxel-size", p.grid.voxel_size_mm);
@@ -96,6 +97,7 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
     return make_error(ErrorCode::InvalidArgument, what);
   }
   CliOptions opts = p.opts;
+  opts.pipeline.auto_parts = p.app.count("--parts") == 0;
   if (opts.help || opts.version) return opts;
   auto unit = parse_unit(p.unit);
   if (!unit)
@@ -104,6 +106,8 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   po.load.unit = *unit;
   auto bad = [](const std::string& what) { return make_error(ErrorCode::InvalidArgument, what); };
   if (!std::isfinite(po.load.scale) || po.load.scale <= 0) return bad("--scale must be a positive finite number");
+  if (!std::isfinite(po.load.fit_longest_mm) || po.load.fit_longest_mm < 0)
+    return bad("--longest must be a positive number of mm");
   po.load.repair = !p.no_repair;
   po.deform.enabled = !p.no_deform;
   po.seams.enabled = !p.no_seams;

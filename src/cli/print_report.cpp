@@ -73,6 +73,11 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
   } else {
     out << "build volume none (no limit on the part size)\n";
   }
+  if (!r.counts_tried.empty()) {
+    out << "part count   automatic:";
+    for (const auto& t : r.counts_tried) out << " " << t.parts << (t.outcome == "ok" ? " (ok)" : " (no)");
+    out << "\n";
+  }
   if (r.has_parts) {
     const PartLayout& layout = r.parts.layout;
     std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);

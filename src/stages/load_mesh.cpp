@@ -163,6 +163,17 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
   if (nv > INT32_MAX || raw.triangles.size() > static_cast<size_t>(INT32_MAX))
     return fail(std::move(check), name, "more than 2^31 vertices or faces");
   if (d.nonfinite_vertices || d.bad_indices || d.short_polygons) return fail(std::move(check), name);
+  if (options.fit_longest_mm > 0 && !raw.triangles.empty()) {
+    Vec3 lo = raw.vertices[size_t(raw.triangles[0][0])], hi = lo;
+    for (const auto& t : raw.triangles)
+      for (int64_t v : t)
+        for (int a = 0; a < 3; ++a) {
+          lo[a] = std::min(lo[a], raw.vertices[size_t(v)][a]);
+          hi[a] = std::max(hi[a], raw.vertices[size_t(v)][a]);
+        }
+    const double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    if (longest > 0) r.unit_mm = options.fit_longest_mm / longest;
+  }
 
   TriMesh mesh;
   mesh.vertices.reserve(raw.vertices.size());
@@ -238,6 +249,7 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     again.repair = false;
     again.unit = LengthUnit::Millimetre;
     again.scale = 1.0;
+    again.fit_longest_mm = 0;
     RawMesh patched;
     patched.vertices = repaired.value().mesh.vertices;
     for (const auto& t : repaired.value().mesh.triangles) patched.triangles.push_back({t[0], t[1], t[2]});

@@ -186,6 +186,33 @@ TEST(Cli, PrinterPresetsMarginAndTheDefaultBuildVolume) {
   EXPECT_TRUE(nlohmann::json::parse(r.out)["build_volume"]["usable_mm"].is_null());
 }
 
+// Without --parts the count is the smallest that fits, from the box-volume lower bound.
+TEST(Cli, AutomaticPartCountIsTheSmallestThatFits) {
+  test::TempDir d;
+  test::write_binary_stl(d.file("bar.stl"), test::make_box({0, 0, 0}, {200, 120, 100}));
+  test::CommandResult r = run_interlock({d.file("bar.stl"), "--resolution", "12", "-o", d.file("out")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(d.file("out/assembly.json"));
+  const auto j = nlohmann::json::parse(in);
+  const auto& count = j["part_count"];
+  EXPECT_EQ(count["automatic"], true);
+  ASSERT_FALSE(count["tried"].empty());
+  EXPECT_EQ(count["tried"][0]["parts"], 2);  // ceil(200 / 170) x 1 x 1
+  EXPECT_EQ(count["tried"].back()["outcome"], "ok");
+  EXPECT_EQ(count["tried"].back()["parts"], count["parts"]);
+  for (size_t i = 0; i + 1 < count["tried"].size(); ++i) EXPECT_NE(count["tried"][i]["outcome"], "ok");
+  EXPECT_EQ(j["parts"].size(), count["parts"].get<size_t>());
+  EXPECT_EQ(j["options"]["parts"], "auto");
+  for (const auto& part : j["parts"])
+    for (int a = 0; a < 3; ++a)
+      EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
+  EXPECT_NE(r.out.find("part count   automatic: 2"), std::string::npos) << r.out;
+  r = run_interlock({d.file("bar.stl"), "--resolution", "12", "--parts", "3", "--printer", "none", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["part_count"]["automatic"], false);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["part_count"]["parts"], 3);
+}
+
 TEST(Cli, VersionExitsWith0) {
   test::CommandResult r = run_interlock({"--version"});
   EXPECT_EQ(r.exit_code, 0);
