@@ -117,7 +117,9 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
       out << (step == 0 ? " " : "             ");
       out << ++step << ". " << st.text << "\n";
     }
-    if (r.written) out << "written      " << r.part_files.size() << " STL files and assembly.json in " << r.output_dir << "\n";
+    if (r.written)
+      out << "written      " << r.part_files.size() << " parts (part_NN.stl assembled, print/part_NN.stl turned for "
+          << "printing) and assembly.json in " << r.output_dir << "\n";
     else out << "written      nothing (no -o DIR given)\n";
   }
   out << "time        ";
