@@ -116,6 +116,59 @@ Status precheck_off(const std::string& path, const std::string& name, std::uintm
   return Ok{};
 }
 
+/// Plain text OFF, line by line (comments dropped): every vertex line holds exactly three
+/// numbers, every face line a count in [3, 65536] and at least that many indices, each in
+/// range. OpenMesh's reader trusts these: a vertex line with a fourth number shifted its
+/// parse and it reserved a 2 GiB face (found by fuzz_read_off). Other OFF flavours (COFF,
+/// NOFF, binary) are left to the reader.
+Status precheck_off_records(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::string> tokens;
+  auto next_record = [&](long long& line_no) {
+    while (std::getline(in, line)) {
+      ++line_no;
+      const size_t hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      std::istringstream words(line);
+      tokens.clear();
+      for (std::string t; words >> t;) tokens.push_back(t);
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  };
+  long long line_no = 0;
+  if (!next_record(line_no)) return Ok{};
+  size_t first = 0;
+  if (tokens[0] != "OFF") return Ok{};  // another flavour, or counts without a keyword
+  if (tokens.size() == 1) {
+    if (!next_record(line_no)) return Ok{};
+  } else {
+    first = 1;
+  }
+  long long nv = 0, nf = 0;
+  if (tokens.size() < first + 2 || !parse_count(tokens[first], nv) || !parse_count(tokens[first + 1], nf)) return Ok{};
+  for (long long v = 0; v < nv; ++v) {
+    if (!next_record(line_no)) return Ok{};  // short files: precheck_off and the reader say so
+    if (tokens.size() != 3)
+      return invalid(name, "malformed OFF: line " + std::to_string(line_no) + " holds " + std::to_string(tokens.size()) +
+                               " numbers for a vertex (OFF vertices have 3)");
+  }
+  for (long long f = 0; f < nf; ++f) {
+    if (!next_record(line_no)) return Ok{};
+    long long k = 0;
+    if (!parse_count(tokens[0], k) || k < 3 || k > 65536 || tokens.size() < size_t(k) + 1)
+      return invalid(name, "malformed OFF: line " + std::to_string(line_no) + " is no face ('" + line.substr(0, 40) + "')");
+    for (long long i = 1; i <= k; ++i) {
+      long long index = 0;
+      if (!parse_count(tokens[size_t(i)], index) || index >= nv)
+        return invalid(name, "malformed OFF: line " + std::to_string(line_no) + " has vertex index '" + tokens[size_t(i)] +
+                                 "' (the file has " + std::to_string(nv) + " vertices)");
+    }
+  }
+  return Ok{};
+}
+
 int ply_type_size(const std::string& t) {
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
@@ -146,10 +199,19 @@ Status precheck_ply(const std::string& path, const std::string& name, std::uintm
     element_bytes = 0;
     element_count = 0;
   };
+  for (size_t i = 0; i < end; ++i) {
+    const unsigned char c = static_cast<unsigned char>(head[i]);
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+      return invalid(name, "malformed PLY: binary bytes in the header (byte " + std::to_string(i) + ")");
+  }
   while (std::getline(lines, line)) {
     std::istringstream words(line);
     std::string w;
     words >> w;
+    if (w == "property" && elements.empty()) return invalid(name, "malformed PLY: a property before any element");
+    if (!w.empty() && w != "ply" && w != "format" && w != "comment" && w != "obj_info" && w != "element" &&
+        w != "property")
+      return invalid(name, "malformed PLY: unknown header line '" + line.substr(0, 40) + "'");
     if (w == "format") {
       std::string f;
       words >> f;
@@ -326,6 +388,7 @@ Status precheck_file(const std::string& path, const std::string& display_name, M
     }
     case MeshFormat::Off: {
       Status st = precheck_off(path, display_name, size);
+      if (st) st = precheck_off_records(read_all(path), display_name);
       if (!st) return st;
       break;
     }

@@ -267,6 +267,29 @@ TEST(Readers, TextWithAMeshExtension) {
   EXPECT_NE(error_of(d.file("notes.glb")).find("notes.glb: unreadable GLB"), std::string::npos);
 }
 
+// Found by fuzz_read_off (build-fuzz/crashes/off-oom-2ded2055...): a vertex line with a
+// fourth number shifted OpenMesh's parse until it reserved a 2 GiB face.
+TEST(Readers, FuzzOffOomVertexLineWithFourNumbers) {
+  TempDir d;
+  test::write_text(d.file("four.off"),
+                   "OFF\n4 4 0\n0 0 0\n1 0 0 -4.35706\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(error_of(d.file("four.off")), "four.off: malformed OFF: line 4 holds 4 numbers for a vertex (OFF vertices have 3)");
+  test::write_text(d.file("count.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n99999999 0 3 2\n3 1 2 3\n");
+  EXPECT_NE(error_of(d.file("count.off")).find("count.off: malformed OFF: line 9 is no face"), std::string::npos);
+}
+
+// Found by fuzz_read_ply (build-fuzz/crashes/ply-crash-839a73cb...): binary bytes in a
+// comment of the header made OpenMesh's PLY reader crash in can_u_read.
+TEST(Readers, FuzzPlyCrashBinaryBytesInTheHeader) {
+  TempDir d;
+  const std::string head = "ply\nformat binary_little_endian 1.0\ncomment gith";
+  test::write_text(d.file("b.ply"), head + std::string("\x86\r\x9a)\0\0 A", 8) + "es\nproperty uchar red\nend_header\n\x03");
+  EXPECT_EQ(error_of(d.file("b.ply")),
+            "b.ply: malformed PLY: binary bytes in the header (byte " + std::to_string(head.size() + 4) + ")");
+  test::write_text(d.file("p.ply"), "ply\nformat ascii 1.0\nproperty float x\nelement vertex 0\nend_header\n");
+  EXPECT_EQ(error_of(d.file("p.ply")), "p.ply: malformed PLY: a property before any element");
+}
+
 TEST(Readers, NonFiniteCoordinatesAreNamedInEveryFormat) {
   // The library readers' iostream parsing fails on nan/inf mid-record; the defect must
   // still come out by name, not as garbage indices.
