@@ -185,6 +185,12 @@ Status precheck_ply(const std::string& path, const std::string& name, std::uintm
   if (head.compare(0, 3, "ply") != 0) return invalid(name, "not a PLY file: no 'ply' magic");
   if (end == std::string::npos)
     return invalid(name, "malformed PLY: no 'end_header' in the first 64 KiB");
+  // It must be a line of its own: OpenMesh's reader never returned on "end_headerddd..."
+  // (found by fuzz_read_ply as a timeout).
+  const size_t after = end + 10;
+  if ((end > 0 && head[end - 1] != '\n') ||
+      !(after < head.size() && (head[after] == '\n' || (head[after] == '\r' && after + 1 < head.size() && head[after + 1] == '\n'))))
+    return invalid(name, "malformed PLY: 'end_header' is not a line of its own");
   std::istringstream lines(head.substr(0, end));
   std::string line;
   bool ascii = true;

@@ -290,6 +290,15 @@ TEST(Readers, FuzzPlyCrashBinaryBytesInTheHeader) {
   EXPECT_EQ(error_of(d.file("p.ply")), "p.ply: malformed PLY: a property before any element");
 }
 
+// Found by fuzz_read_ply in CI (ply-timeout-879f2b6d...): "end_header" run into the data
+// without a newline kept OpenMesh's reader busy forever.
+TEST(Readers, FuzzPlyTimeoutEndHeaderWithoutNewline) {
+  TempDir d;
+  test::write_text(d.file("t.ply"), "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                                    "property float y\nproperty float z\nend_headerdddddddddddddddd");
+  EXPECT_EQ(error_of(d.file("t.ply")), "t.ply: malformed PLY: 'end_header' is not a line of its own");
+}
+
 TEST(Readers, NonFiniteCoordinatesAreNamedInEveryFormat) {
   // The library readers' iostream parsing fails on nan/inf mid-record; the defect must
   // still come out by name, not as garbage indices.
