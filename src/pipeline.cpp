@@ -183,6 +183,7 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
     if (retry == kGeometryRetries || st.error().code != ErrorCode::GeometryFailure) return st.error();
     r.warnings.resize(warnings);
     r.part_files.clear();
+    r.counts_tried.clear();  // the next set of parts reports its own counts (the warning says why)
     r.warnings.push_back("the parts made first failed the CSG checks (" + st.error().message +
                          "); made other parts (" + std::to_string(retry + 1) + ")");
     attempt.grid.seed += 0x51ed270b27e4d1a5ull;  // only the part search uses the seed from here on
