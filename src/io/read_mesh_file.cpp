@@ -59,6 +59,7 @@ Result<ReadMesh> read_mesh_file(const std::string& path) {
   if (!pre) return pre.error();
   if (format == MeshFormat::Gltf || format == MeshFormat::Glb)
     return read_with_tinygltf(path, name, format);
+  if (format == MeshFormat::Ply) return read_ply(path, name);
   return read_with_openmesh(path, name, format);
 }
 

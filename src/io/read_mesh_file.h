@@ -23,7 +23,8 @@ struct ReadMesh {
   std::vector<std::string> warnings;
 };
 
-/// Reads STL (binary, ASCII), OBJ, OFF, PLY (ASCII, binary) through OpenMesh and glTF/GLB
+/// Reads STL (binary, ASCII), OBJ, OFF through OpenMesh, PLY (ASCII, binary) by our own
+/// reader and glTF/GLB
 /// through tinygltf (node transforms applied, all triangle primitives). Polygons are
 /// fan-triangulated. Errors (ErrorCode::InvalidInput) start with the file's name.
 Result<ReadMesh> read_mesh_file(const std::string& path);
@@ -33,6 +34,8 @@ Result<ReadMesh> read_with_openmesh(const std::string& path, const std::string& 
                                     MeshFormat format);
 Result<ReadMesh> read_with_tinygltf(const std::string& path, const std::string& display_name,
                                     MeshFormat format);
+/// PLY (ASCII, binary either endianness) by our own bounds-checked reader.
+Result<ReadMesh> read_ply(const std::string& path, const std::string& display_name);
 /// Cheap structural checks before a library parser sees the bytes: declared counts against
 /// the file size, so a lying header is a clear error rather than a huge allocation or a hang.
 Status precheck_file(const std::string& path, const std::string& display_name, MeshFormat format,

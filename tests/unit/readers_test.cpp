@@ -244,6 +244,74 @@ TEST(Readers, LyingPlyHeader) {
   EXPECT_NE(error_of(d.file("c.ply")).find("truncated PLY"), std::string::npos);
 }
 
+// Our own PLY reader (ply_reader.cpp): big-endian binary, elements and properties it
+// skips (a list among them), quads, and every way the data can run out.
+std::string be32(uint32_t v) {
+  const char b[4] = {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+  return std::string(b, 4);
+}
+std::string be_float(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return be32(u);
+}
+
+TEST(Readers, BigEndianPlyWithSkippedElementsAndQuads) {
+  TempDir d;
+  // The 10x20x30 box as 8 vertices (double x, float y, uchar flag, float z) and 6 quads,
+  // after an element the reader must skip (a list of ints and a short per record).
+  RawMesh box = cube();
+  std::string text =
+      "ply\nformat binary_big_endian 1.0\ncomment made by the test\nelement camera 2\n"
+      "property list uchar int tags\nproperty short id\nelement vertex 8\nproperty double x\n"
+      "property float y\nproperty uchar flag\nproperty float z\nelement face 6\n"
+      "property uchar kind\nproperty list uchar uint vertex_indices\nend_header\n";
+  for (int k = 0; k < 2; ++k) text += std::string(1, char(2)) + be32(7) + be32(9) + std::string("\0\5", 2);
+  for (const Vec3& v : box.vertices) {
+    double x = v.x;
+    uint64_t u;
+    std::memcpy(&u, &x, 8);
+    text += be32(uint32_t(u >> 32)) + be32(uint32_t(u)) + be_float(float(v.y)) + std::string(1, '\1') + be_float(float(v.z));
+  }
+  // Pairs of the box's triangles (t, t+1) share an edge: each quad is a, b, c of t and the
+  // corner of t+1 that t lacks, in order.
+  for (size_t t = 0; t < box.triangles.size(); t += 2) {
+    const auto& a = box.triangles[t];
+    const auto& b = box.triangles[t + 1];
+    int64_t extra = -1;
+    for (int64_t v : b)
+      if (v != a[0] && v != a[1] && v != a[2]) extra = v;
+    text += std::string(1, '\0') + std::string(1, char(4)) + be32(uint32_t(a[0])) + be32(uint32_t(a[1])) +
+            be32(uint32_t(a[2])) + be32(uint32_t(extra));
+  }
+  test::write_text(d.file("be.ply"), text);
+  expect_cube(d.file("be.ply"), "PLY");
+  // Cut anywhere in the data: one error naming the element, never a crash.
+  for (size_t cut : {text.size() - 1, text.size() - 30, text.size() - 150}) {
+    test::write_text(d.file("cut.ply"), text.substr(0, cut));
+    EXPECT_NE(error_of(d.file("cut.ply")).find("cut.ply: truncated PLY"), std::string::npos) << cut;
+  }
+}
+
+TEST(Readers, PlyListsAndEmptyElementsAreBounded) {
+  TempDir d;
+  // A face whose list claims 200 corners in a file that has three.
+  test::write_text(d.file("l.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                    "end_header\n0 0 0\n1 0 0\n0 1 0\n200 0 1 2\n");
+  EXPECT_EQ(error_of(d.file("l.ply")), "l.ply: truncated PLY: the data ends in element 'face' record 1 of 1");
+  // A negative list length, and a fractional index.
+  test::write_text(d.file("n.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                    "property float z\nelement face 1\nproperty list int int vertex_indices\n"
+                                    "end_header\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n");
+  EXPECT_NE(error_of(d.file("n.ply")).find("n.ply: malformed PLY: element 'face' record 1 has a list of length"),
+            std::string::npos);
+  // An element of 10^18 - 1 records without properties costs nothing; no x, y, z is named.
+  test::write_text(d.file("e.ply"), "ply\nformat binary_little_endian 1.0\nelement nothing 999999999999999999\n"
+                                    "element vertex 1\nproperty float x\nproperty float y\nend_header\n");
+  EXPECT_EQ(error_of(d.file("e.ply")), "e.ply: malformed PLY: the vertex element has no x, y and z");
+}
+
 TEST(Readers, EmptyMissingDirectoryUnsupported) {
   TempDir d;
   test::write_text(d.file("e.stl"), "");
