@@ -37,7 +37,42 @@ VoxelCounts count(const VoxelGrid& grid) {
 
 }  // namespace
 
+namespace {
+Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage);
+}
+
 Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
+  if (!options.auto_parts || !options.auto_resolution || options.build_volume_mm[0] <= 0 || options.grid.voxel_size_mm > 0)
+    return run_pipeline_once(options, on_stage);
+  // The automatic count on finer and finer grids: a thin model has too few internal voxels
+  // at the default resolution for any count, a large one needs more, smaller voxels to
+  // give parts that fit. Each grid gets its share of the time limit.
+  std::vector<PipelineResult::CountTried> tried;
+  std::string why;
+  const size_t grids = std::size(kAutoResolutionFactors);
+  for (size_t g = 0; g < grids; ++g) {
+    PipelineOptions o = options;
+    o.grid.resolution = int(std::lround(options.grid.resolution * kAutoResolutionFactors[g]));
+    o.extraction.time_limit_s = options.extraction.time_limit_s / double(grids);
+    auto r = run_pipeline_once(o, on_stage);
+    if (r) {
+      tried.insert(tried.end(), r.value().counts_tried.begin(), r.value().counts_tried.end());
+      r.value().counts_tried = std::move(tried);
+      return r;
+    }
+    // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
+    // limit (the clearance, the lattice) ends the search with what the coarser one said.
+    if (r.error().code != ErrorCode::NoSolution) {
+      if (g == 0) return r.error();
+      break;
+    }
+    why += (why.empty() ? "" : "; ") + ("resolution " + std::to_string(o.grid.resolution) + ": " + r.error().message);
+  }
+  return make_error(ErrorCode::NoSolution, "no part count fits the build volume on any grid tried (" + why + ")");
+}
+
+namespace {
+Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage) {
   PipelineResult r;
   r.build_volume_mm = options.build_volume_mm;
   r.build_volume_source = options.build_volume_source;
@@ -152,19 +187,37 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   //    crossed its voxels, say) sends the run back to make other parts, twice at most.
   PipelineOptions attempt = options;
   if (options.auto_parts) attempt.extraction.parts = smallest_part_count(r, options);
+  // A count needs two internal voxels per part at least (extract_parts): more parts than
+  // that cannot be tried on this grid.
+  int64_t domain = 0;
+  {
+    std::vector<uint8_t> internal(r.classes.roles.size());
+    for (size_t c = 0; c < internal.size(); ++c) internal[c] = r.classes.roles[c] == CellRole::Internal;
+    const std::vector<uint8_t> largest = detail::largest_component(r.grid.dims, internal);
+    domain = std::count(largest.begin(), largest.end(), uint8_t(1));
+  }
   for (int retry = 0;; ++retry) {
     // 7'. Without --parts: the smallest count (from the build volume's lower bound up) for
-    //     which every part fits; each count gets a share of the time limit.
+    //     which every part fits; each count gets a share of the time limit, all of them
+    //     together the time limit.
+    Stopwatch search;
     for (;;) {
       PipelineOptions try_n = attempt;
-      if (options.auto_parts) try_n.extraction.time_limit_s = options.extraction.time_limit_s / kAutoPartsShare;
+      const double left = options.extraction.time_limit_s - search.seconds();
+      if (options.auto_parts)
+        try_n.extraction.time_limit_s = std::min(options.extraction.time_limit_s / kAutoPartsShare, left);
       Status st = make_parts(r, try_n, done);
-      if (options.auto_parts) r.counts_tried.push_back({attempt.extraction.parts, st ? "ok" : st.error().message});
+      if (options.auto_parts)
+        r.counts_tried.push_back({attempt.extraction.parts, options.grid.resolution, st ? "ok" : st.error().message});
       if (st) break;
-      if (!options.auto_parts || st.error().code != ErrorCode::NoSolution ||
-          attempt.extraction.parts >= options.max_auto_parts)
+      const int first = options.auto_parts ? r.counts_tried.front().parts : 0;
+      const bool more = options.auto_parts && st.error().code == ErrorCode::NoSolution &&
+                        attempt.extraction.parts < options.max_auto_parts &&
+                        int64_t(attempt.extraction.parts + 1) * 2 <= domain &&
+                        options.extraction.time_limit_s - search.seconds() > 0.05;
+      if (!more)
         return options.auto_parts ? make_error(st.error().code, st.error().message + " (automatic part count: tried " +
-                                                                    std::to_string(r.counts_tried.front().parts) + " to " +
+                                                                    std::to_string(first) + " to " +
                                                                     std::to_string(attempt.extraction.parts) + ")")
                                   : st.error();
       ++attempt.extraction.parts;
@@ -209,6 +262,8 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   r.peak_rss_kib = peak_rss_kib();
   return r;
 }
+
+}  // namespace
 
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options) {
   // A lower bound: the parts' boxes must cover the model's, so at least the ratio of the

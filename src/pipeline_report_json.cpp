@@ -78,6 +78,7 @@ nlohmann::ordered_json options_object(const PipelineOptions& o) {
           {"voxel_size_mm", o.grid.voxel_size_mm > 0 ? ordered_json(o.grid.voxel_size_mm) : ordered_json(nullptr)},
           {"subsamples", o.grid.subsamples_per_axis},
           {"size_trials", o.grid.size_trials},
+          {"max_voxels", o.grid.max_voxels},
           {"seed", o.grid.seed},
           {"tiny_volume", o.grid.sample.tiny_volume},
           {"internal_min_volume", o.classify.internal_min_volume},
@@ -137,7 +138,7 @@ nlohmann::ordered_json steps_array(const PipelineResult& r) {
 
 nlohmann::ordered_json part_count_object(const PipelineResult& r) {
   nlohmann::ordered_json tried = nlohmann::ordered_json::array();
-  for (const auto& t : r.counts_tried) tried.push_back({{"parts", t.parts}, {"outcome", t.outcome}});
+  for (const auto& t : r.counts_tried) tried.push_back({{"parts", t.parts}, {"resolution", t.resolution}, {"outcome", t.outcome}});
   return {{"automatic", !r.counts_tried.empty()}, {"parts", r.has_parts ? r.parts.layout.part_count : 0}, {"tried", tried}};
 }
 

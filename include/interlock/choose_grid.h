@@ -9,7 +9,8 @@
 //      point in [0.2, 0.8], so no grid plane runs through a bounding-box face (at least 2%
 //      of a voxel away), which also keeps grid planes off the flat faces that CSG would
 //      otherwise meet coplanar (TOOLCHAIN.md 5.2).
-// Fails: ErrorCode::InvalidArgument when the lattice would exceed kMaxLatticePoints.
+// Fails: ErrorCode::InvalidArgument when the grid would have more than max_voxels cells or
+//        its lattice more than kMaxLatticePoints points (checked before allocating).
 // Seeded: the same mesh, options and seed give the same grid on every platform.
 #pragma once
 
@@ -25,12 +26,16 @@ namespace interlock {
 
 constexpr int kDefaultResolution = 12;
 constexpr int64_t kMaxLatticePoints = int64_t(1) << 28;  // 256 Mi points, 256 MiB of states
+/// --max-voxels default: a grid of more cells is refused before anything is allocated
+/// (the part search and the per-voxel data grow with it; 2 M cells is about 126^3).
+constexpr int64_t kDefaultMaxVoxels = 2000000;
 
 struct GridOptions {
   int resolution = kDefaultResolution;  ///< voxels along the longest axis (ignored if voxel_size_mm > 0)
   double voxel_size_mm = 0;             ///< fixed voxel size in mm; 0 = derive from resolution
   int subsamples_per_axis = 8;          ///< K of the sample lattice (paper §4)
   int size_trials = 16;                 ///< random candidates tried
+  int64_t max_voxels = kDefaultMaxVoxels;  ///< cells of the grid at most (InvalidArgument beyond)
   uint64_t seed = 1;
   SampleOptions sample;
 };

@@ -52,6 +52,10 @@ struct PipelineOptions {
   /// every part fits the build volume (extraction.parts is then ignored).
   bool auto_parts = false;
   int max_auto_parts = 30;
+  /// With auto_parts and no --resolution / --voxel-size: when no count works at the
+  /// resolution, the run is made again on finer grids (kAutoResolutions), each with its
+  /// share of the time limit.
+  bool auto_resolution = false;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
@@ -99,6 +103,7 @@ struct PipelineResult {
   int attach_tries = 0;         ///< sets of parts made until every boundary voxel was placed
   struct CountTried {
     int parts = 0;
+    int resolution = 0;   ///< voxels along the longest side
     std::string outcome;  ///< "ok" or the reason it failed
   };
   std::vector<CountTried> counts_tried;  ///< the automatic part count's attempts, in order
@@ -152,8 +157,11 @@ constexpr double kMinModelMm = 1;
 constexpr double kMaxModelMm = 1e5;
 /// The automatic part count's first guess (a lower bound from the boxes' volumes).
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options);
-/// Each count the automatic part count tries gets time_limit / this.
+/// Each count the automatic part count tries gets time_limit / this, and all counts at one
+/// resolution together at most time_limit (divided among the resolutions tried).
 constexpr double kAutoPartsShare = 4;
+/// The automatic grid: the resolution given (12 by default) times these.
+constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
 /// Times the parts are made again when their CSG results fail the checks.
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.

@@ -67,7 +67,10 @@ OPTIONS
         Voxels along the longest side of the model. Default: 12, the middle of the
         paper's range (7 to 16): a voxel is then about 8% of the model's length, enough for
         parts of a few voxels to interlock, and the search stays fast. Larger values give
-        smaller parts and more cutting seams.
+        smaller parts and more cutting seams. With the automatic part count (no --parts)
+        and neither --resolution nor --voxel-size, a model for which no count works at 12
+        is tried again at 18 and 24 (a thin model has too few internal voxels at 12), each
+        grid with a third of --time-limit.
 
     --voxel-size MM
         Use this voxel edge length in mm instead of --resolution.
@@ -80,6 +83,11 @@ OPTIONS
         Random voxel sizes (within 0.1 to 0.9 of a voxel of the exact resolution) and grid
         placements tried; the one with the fewest tiny or disconnected partial voxels wins.
         Default: 16.
+
+    --max-voxels N
+        Refuse a grid of more than N voxels (exit status 1), before anything is
+        allocated: the part search and the per-voxel data grow with the grid. Default:
+        2000000 (about 126 voxels per side).
 
     --seed N
         Seed of every random choice. Same input, options and seed give the same output.
@@ -137,8 +145,10 @@ OPTIONS
     --parts N
         Number of parts. 2 to 1000. Default: automatic: the smallest count for which every
         part fits the build volume, tried from a lower bound (the volume of the model's box
-        over the printer's, at least 2) upwards to 30, each count with a quarter of
-        --time-limit; the report lists the counts tried. Without a build volume
+        over the printer's, at least 2) upwards to 30 (or two internal voxels per part),
+        each count with a quarter of --time-limit and all of them within it, then on
+        finer grids (see --resolution); the report lists the counts and grids tried.
+        Without a build volume
         (--printer none): 6. The parts are made from the internal voxels
         and numbered in disassembly order: part 1 (the key) comes out first, then part 2,
         and so on; each leaves in one straight move along its own direction.
@@ -178,7 +188,8 @@ OPTIONS
         of saliency products across part boundaries) before and after.
 
     --time-limit S
-        Seconds the part search may take before it gives up (exit status 3). Default: 20.
+        Seconds the part search may take before it gives up (exit status 3). With the
+        automatic part count this bounds all counts and grids tried together. Default: 20.
 
     --dump-dir DIR
         Write files a person can open: voxels_before.ply and voxels.ply (one coloured cube

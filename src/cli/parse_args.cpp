@@ -37,6 +37,7 @@ struct Parser {
     app.add_option("--voxel-size", p.grid.voxel_size_mm);
     app.add_option("--subsamples", p.grid.subsamples_per_axis);
     app.add_option("--size-trials", p.grid.size_trials);
+    app.add_option("--max-voxels", p.grid.max_voxels);
     app.add_option("--seed", p.grid.seed);
     app.add_option("--tiny-volume", p.grid.sample.tiny_volume);
     app.add_option("--internal-min-volume", p.classify.internal_min_volume);
@@ -98,6 +99,7 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   }
   CliOptions opts = p.opts;
   opts.pipeline.auto_parts = p.app.count("--parts") == 0;
+  opts.pipeline.auto_resolution = p.app.count("--resolution") == 0 && p.app.count("--voxel-size") == 0;
   if (opts.help || opts.version) return opts;
   auto unit = parse_unit(p.unit);
   if (!unit)
@@ -116,6 +118,8 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
     return bad("--voxel-size must be a positive number of mm");
   if (po.grid.subsamples_per_axis < 1 || po.grid.subsamples_per_axis > 16) return bad("--subsamples must be between 1 and 16");
   if (po.grid.size_trials < 1 || po.grid.size_trials > 1000) return bad("--size-trials must be between 1 and 1000");
+  if (po.grid.max_voxels < 8 || po.grid.max_voxels > (int64_t(1) << 32))
+    return bad("--max-voxels must be between 8 and 4294967296");
   auto fraction = [](double v) { return std::isfinite(v) && v >= 0 && v <= 1; };
   if (!fraction(po.grid.sample.tiny_volume)) return bad("--tiny-volume must be between 0 and 1");
   if (!fraction(po.classify.internal_min_volume)) return bad("--internal-min-volume must be between 0 and 1");

@@ -75,7 +75,11 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
   }
   if (!r.counts_tried.empty()) {
     out << "part count   automatic:";
-    for (const auto& t : r.counts_tried) out << " " << t.parts << (t.outcome == "ok" ? " (ok)" : " (no)");
+    for (size_t i = 0; i < r.counts_tried.size(); ++i) {
+      const auto& t = r.counts_tried[i];
+      if (i == 0 || t.resolution != r.counts_tried[i - 1].resolution) out << (i ? ";" : "") << " resolution " << t.resolution << ":";
+      out << " " << t.parts << (t.outcome == "ok" ? " (ok)" : " (no)");
+    }
     out << "\n";
   }
   if (r.has_parts) {

@@ -35,6 +35,13 @@ Result<GridChoice> choose_grid(const TriMesh& mesh, const GridOptions& options) 
       const double slack = spec.dims[size_t(a)] * spec.voxel_size - size[a];
       spec.origin[a] = box.min[a] - slack * split[a];
     }
+    const double voxels = double(spec.dims[0]) * double(spec.dims[1]) * double(spec.dims[2]);
+    if (voxels > double(options.max_voxels))
+      return make_error(ErrorCode::InvalidArgument,
+                        "grid too large: " + std::to_string(spec.dims[0]) + "x" + std::to_string(spec.dims[1]) + "x" +
+                            std::to_string(spec.dims[2]) + " = " + std::to_string(int64_t(voxels)) +
+                            " voxels, over --max-voxels " + std::to_string(options.max_voxels) +
+                            "; lower --resolution or raise --max-voxels");
     const auto ld = spec.lattice_dims();
     const double points = double(ld[0]) * double(ld[1]) * double(ld[2]);
     if (points > double(kMaxLatticePoints))

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "interlock/load_mesh.h"
 #include "support/fixtures.h"
@@ -142,6 +145,31 @@ TEST(SharedBad, EveryFileInTheFolderIsCovered) {
     EXPECT_TRUE(std::any_of(std::begin(kBad), std::end(kBad), [&](const BadFacts& b) { return name == b.file; }))
         << name;
   }
+}
+
+}  // namespace
+}  // namespace interlock
+
+namespace interlock {
+namespace {
+
+// The automatic part count moves to a finer grid when no count works at the default
+// resolution: Fertility at 200 mm has 17 internal voxels at 12 (no layout for any count)
+// and splits into parts that fit 170 mm at 18.
+TEST(SharedModels, AutomaticCountTriesAFinerGridForAThinModel) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  test::TempDir d;
+  test::CommandResult r = test::run_interlock({dir + "/models/fertility.off", "--longest", "200", "-o", d.file("out")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("part count   automatic: resolution 18:"), std::string::npos) << r.out;
+  std::ifstream in(d.file("out/assembly.json"));
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["part_count"]["tried"].back()["resolution"], 18);
+  EXPECT_EQ(j["part_count"]["tried"].back()["outcome"], "ok");
+  for (const auto& part : j["parts"])
+    for (int a = 0; a < 3; ++a)
+      EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
 }
 
 }  // namespace

@@ -77,7 +77,29 @@ TEST(ChooseGrid, FixedVoxelSizeAndTooFineGrids) {
   auto fine = choose_grid(torus(), o);
   ASSERT_FALSE(fine);
   EXPECT_EQ(fine.error().code, ErrorCode::InvalidArgument);
-  EXPECT_NE(fine.error().message.find("grid too fine"), std::string::npos);
+  EXPECT_NE(fine.error().message.find("over --max-voxels 2000000"), std::string::npos) << fine.error().message;
+  // Without the voxel cap the lattice limit still refuses it, before allocating.
+  o.max_voxels = int64_t(1) << 40;
+  auto lattice = choose_grid(torus(), o);
+  ASSERT_FALSE(lattice);
+  EXPECT_NE(lattice.error().message.find("grid too fine"), std::string::npos);
+}
+
+TEST(ChooseGrid, MaxVoxelsIsExact) {
+  GridOptions o;
+  o.voxel_size_mm = 5;
+  auto g = choose_grid(torus(), o);
+  ASSERT_TRUE(g);
+  const auto& d = g.value().spec.dims;
+  o.max_voxels = int64_t(d[0]) * d[1] * d[2];
+  EXPECT_TRUE(choose_grid(torus(), o));
+  o.max_voxels -= 1;
+  auto over = choose_grid(torus(), o);
+  ASSERT_FALSE(over);
+  EXPECT_EQ(over.error().message, "grid too large: " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+                                      std::to_string(d[2]) + " = " + std::to_string(o.max_voxels + 1) +
+                                      " voxels, over --max-voxels " + std::to_string(o.max_voxels) +
+                                      "; lower --resolution or raise --max-voxels");
 }
 
 }  // namespace
