@@ -29,6 +29,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nanoflann REQUIRED)
+# lib3mf 1.8 (Debian lib3mf-dev) has a pkg-config file that names a -lzip it does not
+# need (libzip-dev is not installed with it): the library and headers directly.
+find_path(LIB3MF_INCLUDE_DIR Model/COM/NMR_DLLInterfaces.h PATH_SUFFIXES lib3mf REQUIRED)
+find_library(LIB3MF_LIBRARY 3MF REQUIRED)
+add_library(lib3mf::lib3mf UNKNOWN IMPORTED)
+set_target_properties(lib3mf::lib3mf PROPERTIES IMPORTED_LOCATION "${LIB3MF_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${LIB3MF_INCLUDE_DIR}")
 
 include(cmake/interlock_flags.cmake)
 

@@ -12,6 +12,7 @@
 #include "detail/voxel_components.h"
 #include "interlock/output_folder.h"
 #include "interlock/timer.h"
+#include "io/three_mf.h"
 #include "io/write_stl.h"
 #include "stages/dump_voxels.h"
 
@@ -253,6 +254,17 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
     for (int k = 1; k <= r.parts.layout.part_count; ++k)
       files.push_back({"print/" + r.part_files[size_t(k - 1)],
                        io::binary_stl(r.print_poses[size_t(k - 1)].mesh, "interlock part " + std::to_string(k) + " print pose")});
+    {
+      // parts.3mf: the print poses on their plates, objects named like the files.
+      std::vector<io::ThreeMfObject> objects;
+      for (int k = 1; k <= r.parts.layout.part_count; ++k) {
+        const std::string& file = r.part_files[size_t(k - 1)];
+        objects.push_back({file.substr(0, file.rfind('.')), r.print_poses[size_t(k - 1)].mesh,
+                           r.plates.parts[size_t(k - 1)].offset});
+      }
+      INTERLOCK_TRY(std::string bytes, io::three_mf_bytes(objects));
+      files.push_back({"parts.3mf", std::move(bytes)});
+    }
     files.push_back({"assembly.json", assembly_document(r, options) + "\n"});
     if (Status st = write_output_folder(options.output_dir, files, options.force); !st) return st.error();
     r.written = true;

@@ -81,6 +81,12 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
     r.cut.rounding_repairs += repairs;
     r.print_poses.push_back(std::move(pose));
   }
+  // The print poses on as few build plates as hold them (parts.3mf).
+  {
+    std::vector<Box3> boxes;
+    for (const PrintPose& pose : r.print_poses) boxes.push_back(bounding_box(pose.mesh.vertices));
+    r.plates = arrange_plates(boxes, options.build_volume_mm);
+  }
   const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
   if (c == 0 && std::abs(loss) > 1e-4 * r.cut.model_volume_mm3)
     r.warnings.push_back("the parts' volumes differ from the model's by " +

@@ -180,6 +180,11 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
                       {"on_bed", direction_name(pose.down)},
                       {"bed_area_mm2", pose.bed_area_mm2},
                       {"size_mm", {pb.size().x, pb.size().y, pb.size().z}}};
+        if (size_t(k - 1) < r.plates.parts.size()) {
+          const PlatePlacement& at = r.plates.parts[size_t(k - 1)];
+          p["print"]["plate"] = at.plate + 1;
+          p["print"]["plate_offset_mm"] = {at.offset.x, at.offset.y, at.offset.z};
+        }
       }
     }
     parts.push_back(p);
@@ -196,6 +201,11 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   j["labels"] = base["labels"];
   j["solid"] = base["solid"];
   j["parts"] = parts;
+  if (r.has_geometry)
+    j["plates"] = {{"file", "parts.3mf"},
+                   {"count", r.plates.plates},
+                   {"bed_mm", {r.plates.bed_x, r.plates.bed_y}},
+                   {"pitch_x_mm", r.plates.pitch_x}};
   j["assembly_steps"] = steps_array(r);
   j["group_size"] = base["group_size"];
   j["clearance_mm"] = o.solids.clearance_mm;

@@ -23,12 +23,13 @@ add_executable(interlock_unit_tests
   unit/material_boxes_test.cpp
   unit/assembly_steps_test.cpp
   unit/print_orientation_test.cpp
+  unit/arrange_plates_test.cpp
   unit/extract_parts_test.cpp
   unit/attach_boundary_test.cpp
   unit/refine_seams_test.cpp
   unit/part_solids_test.cpp
   unit/output_test.cpp)
-target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support interlock_cgal GTest::gtest_main)
+target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support interlock_cgal interlock_io GTest::gtest_main)
 interlock_target_flags(interlock_unit_tests)
 gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "interlock/arrange_plates.h"
 #include "interlock/attach_boundary.h"
 #include "interlock/choose_grid.h"
 #include "interlock/classify_voxels.h"
@@ -117,6 +118,7 @@ struct PipelineResult {
   std::string input_sha256;
   std::vector<std::string> part_files;  ///< names in the output folder, index k-1
   std::vector<PrintPose> print_poses;   ///< each part turned for printing (print/part_NN.stl), index k-1
+  PlateLayout plates;                   ///< the print poses on build plates (parts.3mf)
   bool written = false;        ///< the output folder was written
   std::string output_dir;      ///< where
 };

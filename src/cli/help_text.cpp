@@ -113,7 +113,10 @@ OPTIONS
         Write the parts there: part_01.stl, part_02.stl, ... (binary STL in mm, in
         assembled position, numbered in disassembly order: part_01 is the key),
         print/part_01.stl, ... (each turned to lie on its largest flat face at z = 0, at
-        the bed's corner, within the build volume; the rotation is in assembly.json) and
+        the bed's corner, within the build volume; the rotation is in assembly.json),
+        parts.3mf (those print poses as objects part_01, ... on as few build plates as
+        hold them, 6 mm apart; plates side by side along +x, 20 mm apart; the plate of
+        each part is in assembly.json) and
         assembly.json (the voxel layout, removal directions, per-part volume and bounding
         box, the input's SHA-256, every option, timings). The folder is written under a
         temporary name and renamed when complete: a failed run leaves nothing behind.

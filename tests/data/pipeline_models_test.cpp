@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -14,6 +15,7 @@
 #include "interlock/load_mesh.h"
 #include "interlock/pipeline.h"
 #include "interlock/verify_interlocking.h"
+#include "io/three_mf.h"
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -96,6 +98,33 @@ TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
     EXPECT_LE(pb.max.y, 190.0 + 1e-6);
     EXPECT_LE(pb.max.z, 190.0 + 1e-6);
   }
+  // parts.3mf: every print pose as an object named like its file, moved onto its plate
+  // (inside the plate's bed), the same solid as print/part_NN.stl.
+  auto plates = io::read_three_mf(p.output_dir + "/parts.3mf");
+  ASSERT_TRUE(plates) << plates.error().message;
+  ASSERT_EQ(plates.value().size(), assembly.value().part_files.size());
+  for (size_t k = 0; k < plates.value().size(); ++k) {
+    const io::ThreeMfObject& o = plates.value()[k];
+    const std::string& f = assembly.value().part_files[k];
+    EXPECT_EQ(o.name, f.substr(0, f.rfind('.')));
+    const TriMesh& pose = r.print_poses[k].mesh;
+    ASSERT_EQ(o.mesh.triangles.size(), pose.triangles.size()) << f;
+    for (size_t t = 0; t < pose.triangles.size(); ++t)
+      for (int c = 0; c < 3; ++c) {
+        const Vec3 a = o.mesh.vertices[size_t(o.mesh.triangles[t][size_t(c)])];
+        const Vec3 b = pose.vertices[size_t(pose.triangles[t][size_t(c)])];
+        // lib3mf writes six decimals: one float step at the coordinate's size.
+        const double tol = 1e-6 + 1.2e-7 * std::max({std::abs(b.x), std::abs(b.y), std::abs(b.z)});
+        ASSERT_LE(std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)}), tol) << f << " triangle " << t;
+      }
+    EXPECT_NEAR(signed_volume(o.mesh), signed_volume(pose), 1e-4 * signed_volume(pose)) << f;
+    const PlatePlacement& at = r.plates.parts[k];
+    const Box3 b = bounding_box(o.mesh.vertices);
+    EXPECT_GE(b.min.x + o.translation.x, at.plate * r.plates.pitch_x - 1e-3) << f;
+    EXPECT_LE(b.max.x + o.translation.x, at.plate * r.plates.pitch_x + r.plates.bed_x + 1e-3) << f;
+    EXPECT_LE(b.max.y + o.translation.y, r.plates.bed_y + 1e-3) << f;
+    EXPECT_NEAR(b.min.z + o.translation.z, 0, 1e-3) << f;
+  }
   // Volumes: the parts hold the model less the clearance, and the clearance takes no more
   // than a 0.2 mm slab per mating voxel face (plus edge notches: one more face's worth).
   const double model = r.cut.model_volume_mm3, h = r.grid.voxel_size;
@@ -144,7 +173,7 @@ TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
     return found;
   };
   names = files_in(tmp.file("a"));
-  ASSERT_EQ(names.size(), 13u);  // six parts, six in print pose, assembly.json
+  ASSERT_EQ(names.size(), 14u);  // six parts, six in print pose, parts.3mf, assembly.json
   EXPECT_EQ(files_in(tmp.file("b")), names);
   for (const std::string& n : names)
     EXPECT_TRUE(slurp(tmp.file("a/" + n)) == slurp(tmp.file("b/" + n))) << n << " differs";

@@ -1,0 +1,148 @@
+// three_mf.cpp — lib3mf 1.8's C interface (NMR_DLLInterfaces.h), with every handle
+// released on every path.
+#include "io/three_mf.h"
+
+#include <Model/COM/NMR_DLLInterfaces.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace interlock::io {
+namespace {
+
+/// Owns one lib3mf handle.
+struct Handle {
+  NMR::PLib3MFBase* p = nullptr;
+  Handle() = default;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() {
+    if (p) NMR::lib3mf_release(p);
+  }
+};
+
+std::string last_error(NMR::PLib3MFBase* on) {
+  DWORD code = 0;
+  LPCSTR message = nullptr;
+  if (on && NMR::lib3mf_getlasterror(on, &code, &message) == LIB3MF_OK && message) return message;
+  return "lib3mf error " + std::to_string(code);
+}
+
+/// A UUID of the 3MF production extension's form, fixed by the index (version 4 bits).
+std::string uuid_for(unsigned kind, unsigned index) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%08x-0000-4000-8000-%012x", 0x1e7e10c0u + kind, index);
+  return b;
+}
+
+}  // namespace
+
+Result<std::string> three_mf_bytes(const std::vector<ThreeMfObject>& objects) {
+  Handle model;
+  auto fail = [&](const char* what, NMR::PLib3MFBase* on) {
+    return make_error(ErrorCode::Internal, std::string("3MF: ") + what + ": " + last_error(on));
+  };
+  if (NMR::lib3mf_createmodel(reinterpret_cast<NMR::PLib3MFModel**>(&model.p)) != LIB3MF_OK)
+    return make_error(ErrorCode::Internal, "3MF: lib3mf_createmodel failed");
+  if (NMR::lib3mf_model_setbuilduuidutf8(model.p, uuid_for(0, 0).c_str()) != LIB3MF_OK) return fail("build UUID", model.p);
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const ThreeMfObject& o = objects[i];
+    Handle mesh;
+    if (NMR::lib3mf_model_addmeshobject(model.p, reinterpret_cast<NMR::PLib3MFModelMeshObject**>(&mesh.p)) != LIB3MF_OK)
+      return fail("add mesh object", model.p);
+    if (NMR::lib3mf_object_setnameutf8(mesh.p, o.name.c_str()) != LIB3MF_OK ||
+        NMR::lib3mf_object_setuuidutf8(mesh.p, uuid_for(1, unsigned(i)).c_str()) != LIB3MF_OK)
+      return fail("name the object", mesh.p);
+    // Vertices numbered by first use in the triangle list: the file depends on the
+    // triangles only (as STL does), not on how the mesh happens to number its vertices.
+    std::vector<int64_t> index(o.mesh.vertices.size(), -1);
+    std::vector<NMR::MODELMESHVERTEX> v;
+    std::vector<NMR::MODELMESHTRIANGLE> t(o.mesh.triangles.size());
+    for (size_t k = 0; k < t.size(); ++k)
+      for (int c = 0; c < 3; ++c) {
+        const size_t old = size_t(o.mesh.triangles[k][size_t(c)]);
+        if (old >= index.size()) return make_error(ErrorCode::Internal, "3MF: a triangle index out of range");
+        if (index[old] < 0) {
+          index[old] = int64_t(v.size());
+          const Vec3& p = o.mesh.vertices[old];
+          v.push_back({{float(p.x), float(p.y), float(p.z)}});
+        }
+        t[k].m_nIndices[c] = DWORD(index[old]);
+      }
+    if (NMR::lib3mf_meshobject_setgeometry(mesh.p, v.data(), DWORD(v.size()), t.data(), DWORD(t.size())) != LIB3MF_OK)
+      return fail("set the geometry", mesh.p);
+    NMR::MODELTRANSFORM m = {{{1, 0, 0, float(o.translation.x)}, {0, 1, 0, float(o.translation.y)},
+                              {0, 0, 1, float(o.translation.z)}}};
+    Handle item;
+    if (NMR::lib3mf_model_addbuilditem(model.p, mesh.p, &m, reinterpret_cast<NMR::PLib3MFModelBuildItem**>(&item.p)) !=
+        LIB3MF_OK)
+      return fail("add the build item", model.p);
+    if (NMR::lib3mf_builditem_setuuidutf8(item.p, uuid_for(2, unsigned(i)).c_str()) != LIB3MF_OK)
+      return fail("build item UUID", item.p);
+  }
+  Handle writer;
+  if (NMR::lib3mf_model_querywriter(model.p, "3mf", reinterpret_cast<NMR::PLib3MFModelWriter**>(&writer.p)) != LIB3MF_OK)
+    return fail("writer", model.p);
+  ULONG64 size = 0;
+  if (NMR::lib3mf_writer_getstreamsize(writer.p, &size) != LIB3MF_OK) return fail("stream size", writer.p);
+  std::string bytes(size_t(size), '\0');
+  if (NMR::lib3mf_writer_writetobuffer(writer.p, reinterpret_cast<BYTE*>(bytes.data()), size) != LIB3MF_OK)
+    return fail("write", writer.p);
+  return bytes;
+}
+
+Result<std::vector<ThreeMfObject>> read_three_mf(const std::string& path) {
+  auto bad = [&](const std::string& what) { return make_error(ErrorCode::InvalidInput, path + ": " + what); };
+  Handle model, reader, items;
+  if (NMR::lib3mf_createmodel(reinterpret_cast<NMR::PLib3MFModel**>(&model.p)) != LIB3MF_OK)
+    return make_error(ErrorCode::Internal, "3MF: lib3mf_createmodel failed");
+  if (NMR::lib3mf_model_queryreader(model.p, "3mf", reinterpret_cast<NMR::PLib3MFModelReader**>(&reader.p)) != LIB3MF_OK)
+    return bad("no 3MF reader: " + last_error(model.p));
+  if (NMR::lib3mf_reader_readfromfileutf8(reader.p, path.c_str()) != LIB3MF_OK)
+    return bad("unreadable 3MF: " + last_error(reader.p));
+  if (NMR::lib3mf_model_getbuilditems(model.p, reinterpret_cast<NMR::PLib3MFModelBuildItemIterator**>(&items.p)) != LIB3MF_OK)
+    return bad("no build items: " + last_error(model.p));
+  std::vector<ThreeMfObject> out;
+  for (;;) {
+    BOOL more = false;
+    if (NMR::lib3mf_builditemiterator_movenext(items.p, &more) != LIB3MF_OK || !more) break;
+    Handle item, object;
+    if (NMR::lib3mf_builditemiterator_getcurrent(items.p, reinterpret_cast<NMR::PLib3MFModelBuildItem**>(&item.p)) != LIB3MF_OK ||
+        NMR::lib3mf_builditem_getobjectresource(item.p, reinterpret_cast<NMR::PLib3MFModelObjectResource**>(&object.p)) !=
+            LIB3MF_OK)
+      return bad("a build item without its object");
+    BOOL is_mesh = false;
+    if (NMR::lib3mf_object_ismeshobject(object.p, &is_mesh) != LIB3MF_OK || !is_mesh) return bad("a build item is no mesh");
+    NMR::MODELTRANSFORM m;
+    if (NMR::lib3mf_builditem_getobjecttransform(item.p, &m) != LIB3MF_OK) return bad("a build item without transform");
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (m.m_fFields[r][c] != (r == c ? 1.0f : 0.0f)) return bad("a build item turns its object (translations only)");
+    ThreeMfObject o;
+    o.translation = {m.m_fFields[0][3], m.m_fFields[1][3], m.m_fFields[2][3]};
+    ULONG needed = 0;
+    NMR::lib3mf_object_getnameutf8(object.p, nullptr, 0, &needed);
+    std::string name(size_t(needed) + 1, '\0');
+    if (NMR::lib3mf_object_getnameutf8(object.p, name.data(), ULONG(name.size()), &needed) != LIB3MF_OK)
+      return bad("an object without a name");
+    name.resize(std::min(name.size(), size_t(needed)));
+    o.name = name.c_str();
+    DWORD nv = 0, nt = 0;
+    NMR::lib3mf_meshobject_getvertexcount(object.p, &nv);
+    NMR::lib3mf_meshobject_gettrianglecount(object.p, &nt);
+    std::vector<NMR::MODELMESHVERTEX> v(nv);
+    std::vector<NMR::MODELMESHTRIANGLE> t(nt);
+    DWORD got = 0;
+    if ((nv && NMR::lib3mf_meshobject_getvertices(object.p, v.data(), nv, &got) != LIB3MF_OK) ||
+        (nt && NMR::lib3mf_meshobject_gettriangleindices(object.p, t.data(), nt, &got) != LIB3MF_OK))
+      return bad("object '" + o.name + "': unreadable mesh");
+    for (const auto& p : v) o.mesh.vertices.push_back({p.m_fPosition[0], p.m_fPosition[1], p.m_fPosition[2]});
+    for (const auto& q : t)
+      o.mesh.triangles.push_back({int32_t(q.m_nIndices[0]), int32_t(q.m_nIndices[1]), int32_t(q.m_nIndices[2])});
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace interlock::io
