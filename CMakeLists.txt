@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(PNG REQUIRED)
 # lib3mf 1.8 (Debian lib3mf-dev) has a pkg-config file that names a -lzip it does not
 # need (libzip-dev is not installed with it): the library and headers directly.
 find_path(LIB3MF_INCLUDE_DIR Model/COM/NMR_DLLInterfaces.h PATH_SUFFIXES lib3mf REQUIRED)

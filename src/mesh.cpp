@@ -16,6 +16,21 @@ Box3 bounding_box(const std::vector<Vec3>& points) {
   return box;
 }
 
+void renumber_by_first_use(TriMesh& mesh) {
+  std::vector<int32_t> index(mesh.vertices.size(), -1);
+  std::vector<Vec3> vertices;
+  vertices.reserve(mesh.vertices.size());
+  for (auto& t : mesh.triangles)
+    for (int32_t& v : t) {
+      if (index[size_t(v)] < 0) {
+        index[size_t(v)] = int32_t(vertices.size());
+        vertices.push_back(mesh.vertices[size_t(v)]);
+      }
+      v = index[size_t(v)];
+    }
+  mesh.vertices = std::move(vertices);
+}
+
 double signed_volume(const TriMesh& mesh) {
   // Relative to the first vertex to keep the sum well conditioned far from the origin.
   if (mesh.vertices.empty()) return 0;

@@ -12,7 +12,10 @@
 #include "detail/voxel_components.h"
 #include "interlock/output_folder.h"
 #include "interlock/timer.h"
+#include "interlock/render_preview.h"
 #include "io/three_mf.h"
+#include "io/write_glb.h"
+#include "io/write_png.h"
 #include "io/write_stl.h"
 #include "stages/dump_voxels.h"
 
@@ -264,6 +267,26 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
       }
       INTERLOCK_TRY(std::string bytes, io::three_mf_bytes(objects));
       files.push_back({"parts.3mf", std::move(bytes)});
+    }
+    {
+      // assembly.glb (assembled, one colour per part, the disassembly animated) and
+      // preview.png (the parts drawn apart along their removal directions).
+      const Vec3 size = r.input.bbox_mm.size();
+      const double longest = std::max({size.x, size.y, size.z});
+      std::vector<io::GlbPart> glb;
+      std::vector<PreviewPart> preview;
+      for (int k = 1; k <= r.parts.layout.part_count; ++k) {
+        const int d = r.parts.layout.directions[size_t(k - 1)];
+        Vec3 dir;
+        if (d >= 0) dir[d >> 1] = (d & 1) ? -1 : 1;
+        const std::string& file = r.part_files[size_t(k - 1)];
+        glb.push_back({file.substr(0, file.rfind('.')), &r.cut.parts[size_t(k - 1)].mesh, part_colour(k), dir * (1.5 * longest)});
+        preview.push_back({&r.cut.parts[size_t(k - 1)].mesh, part_colour(k), dir * (0.3 * longest)});
+      }
+      INTERLOCK_TRY(std::string glb_bytes, io::assembly_glb(glb));
+      files.push_back({"assembly.glb", std::move(glb_bytes)});
+      INTERLOCK_TRY(std::string png, io::png_bytes(render_preview(preview)));
+      files.push_back({"preview.png", std::move(png)});
     }
     files.push_back({"assembly.json", assembly_document(r, options) + "\n"});
     if (Status st = write_output_folder(options.output_dir, files, options.force); !st) return st.error();

@@ -24,6 +24,7 @@ add_executable(interlock_unit_tests
   unit/assembly_steps_test.cpp
   unit/print_orientation_test.cpp
   unit/arrange_plates_test.cpp
+  unit/render_preview_test.cpp
   unit/extract_parts_test.cpp
   unit/attach_boundary_test.cpp
   unit/refine_seams_test.cpp

@@ -50,8 +50,9 @@ std::string part_mesh_defect(const TriMesh& mesh);
 TriMesh round_to_float(const TriMesh& mesh);
 
 /// A float32-rounded mesh made fit for an STL file: checked (part_mesh_defect), folds the
-/// rounding made repaired locally (counted in `repairs`) and checked again. The remaining
-/// defect, empty when clean.
+/// rounding made repaired locally (counted in `repairs`) and checked again; a clean mesh's
+/// vertices are then numbered by first use (renumber_by_first_use). The remaining defect,
+/// empty when clean.
 std::string settle_rounded_mesh(TriMesh& mesh, int& repairs);
 
 /// `sliver_mm3`: a cut that falls apart into one piece and crumbs smaller than this (a thin

@@ -148,6 +148,7 @@ std::string settle_rounded_mesh(TriMesh& mesh, int& repairs) {
     ++repairs;
     defect = part_mesh_defect(mesh);
   }
+  if (defect.empty()) renumber_by_first_use(mesh);
   return defect;
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -16,6 +17,8 @@
 #include "interlock/pipeline.h"
 #include "interlock/verify_interlocking.h"
 #include "io/three_mf.h"
+
+#include <nlohmann/json.hpp>
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -125,6 +128,51 @@ TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
     EXPECT_LE(b.max.y + o.translation.y, r.plates.bed_y + 1e-3) << f;
     EXPECT_NEAR(b.min.z + o.translation.z, 0, 1e-3) << f;
   }
+  // assembly.glb: every part, assembled (our glTF reader takes it back as one clean solid
+  // of one component per part, in metres), and one animation channel per moving part
+  // whose last key is its removal direction times 1.5 model lengths.
+  {
+    auto glb = check_mesh_file(p.output_dir + "/assembly.glb", LoadOptions{});
+    ASSERT_TRUE(glb.mesh) << glb.report.verdict;
+    EXPECT_EQ(glb.report.components, GetParam().parts);
+    int64_t triangles = 0;
+    for (const CutPart& c : r.cut.parts) triangles += int64_t(c.mesh.triangles.size());
+    EXPECT_EQ(glb.report.triangles, triangles);
+    EXPECT_NEAR(glb.report.volume_mm3 * 1e9, r.cut.parts_volume_mm3, 1e-3 * r.cut.parts_volume_mm3);  // m^3 -> mm^3
+    const std::string bytes = slurp(p.output_dir + "/assembly.glb");
+    uint32_t json_length = 0;
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    const auto j = nlohmann::json::parse(bytes.substr(20, json_length));
+    ASSERT_EQ(j["animations"].size(), 1u);
+    const auto& channels = j["animations"][0]["channels"];
+    EXPECT_EQ(channels.size(), size_t(GetParam().parts - 1));  // the base stays
+    const Vec3 s = r.input.bbox_mm.size();
+    const double longest = std::max({s.x, s.y, s.z});
+    for (size_t c = 0; c < channels.size(); ++c) {
+      const int node = channels[c]["target"]["node"];
+      EXPECT_EQ(j["nodes"][size_t(node)]["name"], "part_0" + std::to_string(c + 1));
+      const auto& out = j["accessors"][size_t(j["animations"][0]["samplers"][c]["output"].get<int>())];
+      const auto& view = j["bufferViews"][size_t(out["bufferView"].get<int>())];
+      const size_t at = 20 + json_length + 8 + view.value("byteOffset", size_t(0)) + 12 * (out["count"].get<size_t>() - 1);
+      float last[3];
+      std::memcpy(last, bytes.data() + at, 12);
+      const int d = r.parts.layout.directions[c];
+      for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(last[a], a == (d >> 1) ? ((d & 1) ? -1.5 : 1.5) * longest : 0.0, 1e-3 * longest) << c;
+    }
+  }
+  // preview.png: a PNG of 960 x 720.
+  {
+    const std::string png = slurp(p.output_dir + "/preview.png");
+    ASSERT_GT(png.size(), 33u);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    auto be = [&](size_t at) {
+      return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+             (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3]));
+    };
+    EXPECT_EQ(be(16), 960u);
+    EXPECT_EQ(be(20), 720u);
+  }
   // Volumes: the parts hold the model less the clearance, and the clearance takes no more
   // than a 0.2 mm slab per mating voxel face (plus edge notches: one more face's worth).
   const double model = r.cut.model_volume_mm3, h = r.grid.voxel_size;
@@ -173,7 +221,7 @@ TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
     return found;
   };
   names = files_in(tmp.file("a"));
-  ASSERT_EQ(names.size(), 14u);  // six parts, six in print pose, parts.3mf, assembly.json
+  ASSERT_EQ(names.size(), 16u);  // six parts, six in print pose, parts.3mf, assembly.glb/json, preview.png
   EXPECT_EQ(files_in(tmp.file("b")), names);
   for (const std::string& n : names)
     EXPECT_TRUE(slurp(tmp.file("a/" + n)) == slurp(tmp.file("b/" + n))) << n << " differs";
