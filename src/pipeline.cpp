@@ -46,11 +46,10 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 }
 
 Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
-  if (!options.auto_parts || !options.auto_resolution || options.build_volume_mm[0] <= 0 || options.grid.voxel_size_mm > 0)
-    return run_pipeline_once(options, on_stage);
-  // The automatic count on finer and finer grids: a thin model has too few internal voxels
-  // at the default resolution for any count, a large one needs more, smaller voxels to
-  // give parts that fit. Each grid gets its share of the time limit.
+  if (!options.auto_resolution || options.grid.voxel_size_mm > 0) return run_pipeline_once(options, on_stage);
+  // Finer and finer grids when no layout is found: a thin model has too few internal
+  // voxels at the default resolution for any count, a large one needs more, smaller voxels
+  // to give parts that fit. Each grid gets its share of the time limit.
   std::vector<PipelineResult::CountTried> tried;
   std::string why;
   const size_t grids = std::size(kAutoResolutionFactors);
@@ -72,7 +71,9 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
     }
     why += (why.empty() ? "" : "; ") + ("resolution " + std::to_string(o.grid.resolution) + ": " + r.error().message);
   }
-  return make_error(ErrorCode::NoSolution, "no part count fits the build volume on any grid tried (" + why + ")");
+  return make_error(ErrorCode::NoSolution, std::string(options.auto_parts && options.build_volume_mm[0] > 0 ? "no part count fits the build volume"
+                                                                          : "no interlocking layout") +
+                                               " on any grid tried (" + why + ")");
 }
 
 namespace {

@@ -53,9 +53,9 @@ struct PipelineOptions {
   /// every part fits the build volume (extraction.parts is then ignored).
   bool auto_parts = false;
   int max_auto_parts = 30;
-  /// With auto_parts and no --resolution / --voxel-size: when no count works at the
-  /// resolution, the run is made again on finer grids (kAutoResolutions), each with its
-  /// share of the time limit.
+  /// No --resolution / --voxel-size: when no layout is found at the resolution (no count
+  /// with auto_parts), the run is made again on finer grids (kAutoResolutionFactors), each
+  /// with its share of the time limit.
   bool auto_resolution = false;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)

@@ -32,7 +32,9 @@ DESCRIPTION
     verifier on it: every part one face-connected piece, straight removal in the recorded
     order, part 1 the only key, and for group size 3 every intermediate assembly locked by
     its first part; with a build volume, every part file is read and must be a clean solid
-    that fits it. Exit status 0 when verified, 2 when the
+    that fits it; parts.3mf, when there, must hold one clean solid per part, named after
+    its file, resting at z = 0, within the build volume as placed, none overlapping
+    another. Exit status 0 when verified, 2 when the
     folder cannot be read, 3 when the layout fails (each failure on stderr, with the parts
     and direction involved).
 
@@ -67,10 +69,10 @@ OPTIONS
         Voxels along the longest side of the model. Default: 12, the middle of the
         paper's range (7 to 16): a voxel is then about 8% of the model's length, enough for
         parts of a few voxels to interlock, and the search stays fast. Larger values give
-        smaller parts and more cutting seams. With the automatic part count (no --parts)
-        and neither --resolution nor --voxel-size, a model for which no count works at 12
-        is tried again at 18 and 24 (a thin model has too few internal voxels at 12), each
-        grid with a third of --time-limit.
+        smaller parts and more cutting seams. Without --resolution and --voxel-size, a
+        model for which no layout is found at 12 (no part count, with the automatic
+        count) is tried again at 18 and 24 (a thin model has too few internal voxels at
+        12), each grid with a third of --time-limit.
 
     --voxel-size MM
         Use this voxel edge length in mm instead of --resolution.

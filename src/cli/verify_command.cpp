@@ -5,8 +5,10 @@
 #include <ostream>
 
 #include "interlock/assembly_file.h"
+#include "interlock/cut_parts.h"
 #include "interlock/load_mesh.h"
 #include "interlock/verify_interlocking.h"
+#include "io/three_mf.h"
 
 namespace interlock::cli {
 
@@ -47,6 +49,44 @@ int run_verify(const std::string& dir, bool json, std::ostream& out, std::ostrea
                                    {int(k) + 1}, -1, {}});
       }
     }
+  // parts.3mf (folders written since it exists): one object per part file, named after
+  // it, each a clean solid resting at z = 0, within the build volume as placed, no two
+  // objects' boxes overlapping.
+  const std::filesystem::path plates = std::filesystem::path(dir) / "parts.3mf";
+  if (std::filesystem::exists(plates)) {
+    auto fail = [&](const std::string& what) {
+      report.ok = false;
+      report.failures.push_back({"parts_3mf", what, {}, -1, {}});
+    };
+    auto objects = io::read_three_mf(plates.string());
+    if (!objects) {
+      fail(objects.error().message);
+    } else if (objects.value().size() != a.part_files.size()) {
+      fail("parts.3mf holds " + std::to_string(objects.value().size()) + " objects for " +
+           std::to_string(a.part_files.size()) + " part files");
+    } else {
+      std::vector<Box3> placed;
+      for (size_t k = 0; k < objects.value().size(); ++k) {
+        const io::ThreeMfObject& o = objects.value()[k];
+        const std::string stem = a.part_files[k].substr(0, a.part_files[k].rfind('.'));
+        if (o.name != stem) fail("parts.3mf object " + std::to_string(k + 1) + " is named '" + o.name + "', not '" + stem + "'");
+        if (const std::string defect = part_mesh_defect(o.mesh); !defect.empty()) fail(o.name + " in parts.3mf: " + defect);
+        Box3 b = bounding_box(o.mesh.vertices);
+        b.min = b.min + o.translation;
+        b.max = b.max + o.translation;
+        if (std::abs(b.min.z) > 1e-3) fail(o.name + " in parts.3mf does not rest on the plate (z from " + std::to_string(b.min.z) + ")");
+        const Vec3 e = b.size();
+        if (a.build_volume_mm[0] > 0 && (e.x > a.build_volume_mm[0] + 1e-3 || e.y > a.build_volume_mm[1] + 1e-3 ||
+                                         e.z > a.build_volume_mm[2] + 1e-3))
+          fail(o.name + " in parts.3mf measures " + std::to_string(e.x) + " x " + std::to_string(e.y) + " x " +
+               std::to_string(e.z) + " mm as placed, more than the build volume");
+        for (size_t j = 0; j < placed.size(); ++j)
+          if (b.min.x < placed[j].max.x && placed[j].min.x < b.max.x && b.min.y < placed[j].max.y && placed[j].min.y < b.max.y)
+            fail(o.name + " overlaps " + objects.value()[j].name + " in parts.3mf");
+        placed.push_back(b);
+      }
+    }
+  }
   if (json) {
     out << "{\"format\": \"interlock-verify\", \"version\": 1, \"verified\": " << (report.ok ? "true" : "false")
         << ", \"parts\": " << a.layout.part_count << ", \"group_size\": " << a.group_size << ", \"failures\": [";

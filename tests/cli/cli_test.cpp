@@ -9,6 +9,7 @@
 #include "cli/parse_args.h"
 #include "interlock/assembly_file.h"
 #include "interlock/extract_parts.h"
+#include "io/three_mf.h"
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -383,6 +384,52 @@ TEST(CliVerify, ATamperedLayoutFailsWith3) {
   r = run_interlock({"verify", d.file("junk_part")});
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("part_file: part_01.stl"), std::string::npos) << r.err;
+}
+
+// parts.3mf is checked when it is there: six 30 mm cubes on a 40 mm printer, one per
+// plate, pass; two on one spot, a missing object, a wrong name, junk each fail.
+TEST(CliVerify, PartsThreeMfIsChecked) {
+  test::TempDir d;
+  AssemblyFile a = cube_assembly(3);
+  a.build_volume_mm = {40, 40, 40};
+  const RawMesh raw = test::make_box({0, 0, 0}, {30, 30, 30});
+  TriMesh cube;
+  cube.vertices = raw.vertices;
+  for (const auto& t : raw.triangles) cube.triangles.push_back({int32_t(t[0]), int32_t(t[1]), int32_t(t[2])});
+  auto folder = [&](const std::string& name, std::vector<io::ThreeMfObject> objects) {
+    write_folder(d.file(name), a);
+    for (const std::string& f : a.part_files) test::write_binary_stl(d.file(name + "/" + f), raw);
+    auto bytes = io::three_mf_bytes(objects);
+    ASSERT_TRUE(bytes);
+    test::write_text(d.file(name + "/parts.3mf"), bytes.value());
+  };
+  std::vector<io::ThreeMfObject> good;
+  for (int k = 1; k <= 6; ++k) good.push_back({"part_0" + std::to_string(k), cube, {60.0 * (k - 1), 0, 0}});
+  folder("good", good);
+  test::CommandResult r = run_interlock({"verify", d.file("good")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::vector<io::ThreeMfObject> overlap = good;
+  overlap[1].translation = {10, 10, 0};
+  folder("overlap", overlap);
+  r = run_interlock({"verify", d.file("overlap")});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("parts_3mf: part_02 overlaps part_01 in parts.3mf"), std::string::npos) << r.err;
+  std::vector<io::ThreeMfObject> missing(good.begin(), good.end() - 1);
+  folder("missing", missing);
+  r = run_interlock({"verify", d.file("missing")});
+  EXPECT_NE(r.err.find("parts.3mf holds 5 objects for 6 part files"), std::string::npos) << r.err;
+  std::vector<io::ThreeMfObject> renamed = good;
+  renamed[2].name = "lid";
+  renamed[3].translation.z = 5;
+  folder("renamed", renamed);
+  r = run_interlock({"verify", d.file("renamed")});
+  EXPECT_NE(r.err.find("object 3 is named 'lid', not 'part_03'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("part_04 in parts.3mf does not rest on the plate"), std::string::npos) << r.err;
+  folder("junk", good);
+  test::write_text(d.file("junk/parts.3mf"), "not a zip");
+  r = run_interlock({"verify", d.file("junk")});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("unreadable 3MF"), std::string::npos) << r.err;
 }
 
 TEST(CliVerify, UnreadableFoldersFailWith2) {
