@@ -34,7 +34,8 @@ Box3 bounding_box(const std::vector<Vec3>& points);
 /// Numbers the vertices by their first use in the triangle list and drops unused ones, so
 /// that the numbering depends on the triangles alone (CGAL's results number them in an
 /// order that can differ between runs; a triangle-soup format like STL hides that, an
-/// indexed one like 3MF or glTF would not).
+/// indexed one like 3MF or glTF would not). settle_rounded_mesh() applies it to every part
+/// mesh, so the writers take the numbering as it comes.
 void renumber_by_first_use(TriMesh& mesh);
 
 /// Signed volume by the divergence theorem (positive for an outward-oriented closed mesh).

@@ -6,6 +6,7 @@
 // "vertex_indices" (or "vertex_index") list, fan-triangulated; every other element and
 // property is parsed and skipped. Indices are passed on unchecked (load_mesh checks them).
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -81,13 +82,7 @@ class Body {
     unsigned char b[8];
     std::memcpy(b, data_.data() + at_, size_t(t.bytes));
     at_ += size_t(t.bytes);
-    const bool host_big = [] {
-      const uint16_t probe = 1;
-      unsigned char first;
-      std::memcpy(&first, &probe, 1);
-      return first == 0;
-    }();
-    if (host_big != big_)
+    if ((std::endian::native == std::endian::big) != big_)
       for (int i = 0; i < t.bytes / 2; ++i) std::swap(b[i], b[t.bytes - 1 - i]);
     switch (t.bytes) {
       case 1: v = t.kind == Kind::Int ? double(int8_t(b[0])) : double(b[0]); break;

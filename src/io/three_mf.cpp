@@ -54,21 +54,17 @@ Result<std::string> three_mf_bytes(const std::vector<ThreeMfObject>& objects) {
     if (NMR::lib3mf_object_setnameutf8(mesh.p, o.name.c_str()) != LIB3MF_OK ||
         NMR::lib3mf_object_setuuidutf8(mesh.p, uuid_for(1, unsigned(i)).c_str()) != LIB3MF_OK)
       return fail("name the object", mesh.p);
-    // Vertices numbered by first use in the triangle list: the file depends on the
-    // triangles only (as STL does), not on how the mesh happens to number its vertices.
-    std::vector<int64_t> index(o.mesh.vertices.size(), -1);
-    std::vector<NMR::MODELMESHVERTEX> v;
+    // The meshes come numbered by first use (settle_rounded_mesh), so the file depends on
+    // the triangles alone; the indices are checked here, not renumbered again.
+    std::vector<NMR::MODELMESHVERTEX> v(o.mesh.vertices.size());
+    for (size_t k = 0; k < v.size(); ++k)
+      v[k] = {{float(o.mesh.vertices[k].x), float(o.mesh.vertices[k].y), float(o.mesh.vertices[k].z)}};
     std::vector<NMR::MODELMESHTRIANGLE> t(o.mesh.triangles.size());
     for (size_t k = 0; k < t.size(); ++k)
       for (int c = 0; c < 3; ++c) {
-        const size_t old = size_t(o.mesh.triangles[k][size_t(c)]);
-        if (old >= index.size()) return make_error(ErrorCode::Internal, "3MF: a triangle index out of range");
-        if (index[old] < 0) {
-          index[old] = int64_t(v.size());
-          const Vec3& p = o.mesh.vertices[old];
-          v.push_back({{float(p.x), float(p.y), float(p.z)}});
-        }
-        t[k].m_nIndices[c] = DWORD(index[old]);
+        const int32_t at = o.mesh.triangles[k][size_t(c)];
+        if (at < 0 || size_t(at) >= v.size()) return make_error(ErrorCode::Internal, "3MF: a triangle index out of range");
+        t[k].m_nIndices[c] = DWORD(at);
       }
     if (NMR::lib3mf_meshobject_setgeometry(mesh.p, v.data(), DWORD(v.size()), t.data(), DWORD(t.size())) != LIB3MF_OK)
       return fail("set the geometry", mesh.p);
