@@ -36,6 +36,7 @@ add_library(interlock_core STATIC
   stages/saliency_graph.cpp
   verify/verify_interlocking.cpp
   stages/extract_parts.cpp
+  stages/gather_base.cpp
   stages/extractor_grow.cpp
   stages/extractor_pieces.cpp
   stages/balance_parts.cpp

@@ -10,6 +10,7 @@
 #include "interlock/verify_interlocking.h"
 #include "stages/balance_parts.h"
 #include "stages/extractor.h"
+#include "stages/gather_base.h"
 
 namespace interlock {
 namespace detail {
@@ -60,7 +61,12 @@ bool Extractor::attempt(std::vector<Piece>& pieces) {
       Piece last;
       for (int64_t c = 0; c < cells_; ++c)
         if (label_[size_t(c)] == 0) last.cells.push_back(CellIndex(c));
-      if (!last.cells.empty() && box_fits(last.cells)) {
+      bool fits_now = !last.cells.empty() && box_fits(last.cells);
+      if (!fits_now && !last.cells.empty() && knobs.near_excess > 0 &&
+          box_excess(std::vector<uint8_t>(size_t(cells_), 0)) <= knobs.near_excess &&
+          repair_base(pieces, last.cells))
+        fits_now = true;
+      if (fits_now) {
         for (CellIndex c : last.cells) label_[size_t(c)] = int16_t(n);
         pieces.push_back(std::move(last));
         return true;
@@ -73,6 +79,40 @@ bool Extractor::attempt(std::vector<Piece>& pieces) {
     next_candidates(pieces, target_for(n - int(pieces.size())), levels.back());
   }
   return false;
+}
+
+bool Extractor::repair_base(std::vector<Piece>& pieces, std::vector<CellIndex>& base) {
+  const int n = o_.parts;
+  PartLayout layout;
+  layout.dims = dims_;
+  layout.part_count = n;
+  layout.labels.assign(size_t(cells_), 0);
+  layout.solid.assign(domain_.begin(), domain_.end());
+  layout.directions.assign(size_t(n), -1);
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    layout.directions[k] = int8_t(pieces[k].dir);
+    for (CellIndex c : pieces[k].cells) layout.labels[size_t(c)] = PartId(k + 1);
+  }
+  for (CellIndex c : base) layout.labels[size_t(c)] = PartId(n);
+  GatherLimits limits;
+  limits.limit = limit_;
+  limits.slack = slack_;
+  limits.group_size = o_.group_size;
+  limits.max_cells = knobs.repair_cells;
+  if (!gather_base(layout, PartId(n), box_, limits)) return false;
+  for (Piece& p : pieces) p.cells.clear();
+  base.clear();
+  for (int64_t c = 0; c < cells_; ++c) {
+    const int l = layout.labels[size_t(c)];
+    if (l == 0) continue;
+    if (l == n) {
+      base.push_back(CellIndex(c));
+    } else {
+      label_[size_t(c)] = int16_t(l);
+      pieces[size_t(l - 1)].cells.push_back(CellIndex(c));
+    }
+  }
+  return true;
 }
 
 }  // namespace detail

@@ -52,6 +52,12 @@ struct SearchKnobs {
   double thin_weight = 10;  // score per thin remainder cell next to the piece
   double box_weight = 30;   // score per voxel the remainder overshoots the build volume
   double box_face_bonus = 1;  // growth weight factor 1 + this on the remainder's box faces
+  // A base at most this far over the volume (voxels, summed over the sorted axes) is
+  // repaired (repair_base), moving at most repair_cells cells; 0 turns the repair off.
+  // Measured on the ball, 200 mm into 170 mm at resolution 18, 3 parts, 4 s: 1 of 8 seeds
+  // found a layout without the repair, 4 of 8 with it.
+  double near_excess = 3;
+  int64_t repair_cells = 40;
 };
 
 class Extractor {
@@ -136,6 +142,11 @@ class Extractor {
   }
 
   void accessibility();
+
+  /// The base (`base`, what the n-1 pieces leave) misses the volume by a little: its
+  /// stray cells go to neighbouring pieces (gather_base). True when it then fits; label_,
+  /// the pieces and `base` follow the moves.
+  bool repair_base(std::vector<Piece>& pieces, std::vector<CellIndex>& base);
 
   /// Adds the remainder cells on the +d ray of every member (removability along d).
   void close_under_rays(std::vector<CellIndex>& set, std::vector<uint8_t>& in_set, int d) const;

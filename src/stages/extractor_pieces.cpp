@@ -200,8 +200,9 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
         if (!piece_connected(piece, in_piece)) return;
         if (!box_fits(piece)) return;
         if (!local_test(pieces, piece, in_piece)) return;
-        // Before the base: what remains is the last part, so it must fit as well.
-        if (last_cut && box_excess(in_piece) > 0) return;
+        // Before the base: what remains is the last part, so it must fit as well (or miss by
+        // so little that repair_base can gather it).
+        if (last_cut && box_excess(in_piece) > knobs.near_excess) return;
         const double sc = score(piece, in_piece) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target));
         if (sc < best) {
           best = sc;

@@ -23,3 +23,4 @@ interlock_bench_tool(interlock_end_to_end end_to_end.cpp)
 interlock_bench_tool(interlock_paper_table1 paper_table1.cpp)
 
 interlock_bench_tool(interlock_refine_mesh refine_mesh.cpp)
+interlock_bench_tool(interlock_tight_sweep tight_sweep.cpp)

@@ -85,9 +85,14 @@ TEST(AttachModels, DuckFitsABuildVolumeBelowItsSize) {
   ASSERT_TRUE(r) << r.error().message;
   const Vec3 size = r.value().input.bbox_mm.size();
   ASSERT_GT(std::max({size.x, size.y, size.z}), 1.8);
+  // The parts' material must fit (what prints); their voxel boxes may not: a boundary voxel
+  // holds only a sliver of the model (part 3 of this run spans 10 voxels of 9, its
+  // material 1.8).
   VerifyOptions v;
-  v.build_volume = full_build_volume(p.build_volume_mm, r.value().grid.voxel_size);
-  EXPECT_TRUE(verify_interlocking(r.value().parts.layout, v).ok);
+  v.build_volume_mm = p.build_volume_mm;
+  v.material = &r.value().material;
+  const VerifyReport report = verify_interlocking(r.value().parts.layout, v);
+  EXPECT_TRUE(report.ok) << (report.failures.empty() ? "" : report.failures[0].message);
   EXPECT_TRUE(r.value().attach.ok());
 }
 

@@ -1,0 +1,154 @@
+// gather_base.cpp — the base's stray cells to its neighbours, each move verified.
+#include "stages/gather_base.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "interlock/verify_interlocking.h"
+
+namespace interlock::detail {
+
+namespace {
+
+int coord(const std::array<int, 3>& dims, CellIndex c, int a) {
+  return a == 0 ? c % dims[0] : a == 1 ? (c / dims[0]) % dims[1] : c / (dims[0] * dims[1]);
+}
+
+}  // namespace
+
+bool CellWindow::contains(const std::array<int, 3>& dims, CellIndex c) const {
+  for (int a = 0; a < 3; ++a) {
+    const int q = coord(dims, c, a);
+    if (q < lo[size_t(a)] || q >= hi[size_t(a)]) return false;
+  }
+  return true;
+}
+
+std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                                        const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit,
+                                        double slack) {
+  std::vector<CellWindow> all;
+  const int nx = dims[0], ny = dims[1], nz = dims[2];
+  const int64_t cells = int64_t(nx) * ny * nz;
+  // Prefix sums of the mask: any window's count in O(1).
+  const auto at = [&](int x, int y, int z) { return (size_t(z) * size_t(ny + 1) + size_t(y)) * size_t(nx + 1) + size_t(x); };
+  std::vector<int64_t> sum(size_t(nx + 1) * size_t(ny + 1) * size_t(nz + 1), 0);
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+        sum[at(x + 1, y + 1, z + 1)] = int64_t(mask[size_t((int64_t(z) * ny + y) * nx + x)] != 0) +
+                                       sum[at(x, y + 1, z + 1)] + sum[at(x + 1, y, z + 1)] + sum[at(x + 1, y + 1, z)] -
+                                       sum[at(x, y, z + 1)] - sum[at(x, y + 1, z)] - sum[at(x + 1, y, z)] + sum[at(x, y, z)];
+  const auto count = [&](const std::array<int, 3>& lo, const std::array<int, 3>& hi) {
+    return sum[at(hi[0], hi[1], hi[2])] - sum[at(lo[0], hi[1], hi[2])] - sum[at(hi[0], lo[1], hi[2])] -
+           sum[at(hi[0], hi[1], lo[2])] + sum[at(lo[0], lo[1], hi[2])] + sum[at(lo[0], hi[1], lo[2])] +
+           sum[at(hi[0], lo[1], lo[2])] - sum[at(lo[0], lo[1], lo[2])];
+  };
+  // Per axis and slab, the extent of the cells' boxes (a cell's material, or what it brings
+  // along, can reach past its voxel): a window's extent per axis is at most its slabs'.
+  std::array<std::vector<double>, 3> slab_lo, slab_hi;
+  for (int a = 0; a < 3; ++a) {
+    slab_lo[size_t(a)].assign(size_t(dims[size_t(a)]), INFINITY);
+    slab_hi[size_t(a)].assign(size_t(dims[size_t(a)]), -INFINITY);
+  }
+  for (int64_t c = 0; c < cells; ++c) {
+    if (!mask[size_t(c)]) continue;
+    const MaterialBox& b = boxes[size_t(c)];
+    const double lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
+    for (int a = 0; a < 3; ++a) {
+      const size_t q = size_t(coord(dims, CellIndex(c), a));
+      slab_lo[size_t(a)][q] = std::min(slab_lo[size_t(a)][q], lo[a]);
+      slab_hi[size_t(a)][q] = std::max(slab_hi[size_t(a)][q], hi[a]);
+    }
+  }
+  auto longest = [&](int a, int start, double w) {
+    double lo = INFINITY, hi = -INFINITY;
+    int end = start;
+    for (int q = start; q < dims[size_t(a)]; ++q) {
+      const double l = std::min(lo, slab_lo[size_t(a)][size_t(q)]), h = std::max(hi, slab_hi[size_t(a)][size_t(q)]);
+      if (l < INFINITY && h - l > w) break;
+      lo = l, hi = h, end = q + 1;
+    }
+    return end;
+  };
+  std::array<int, 3> order{0, 1, 2};
+  do {
+    std::array<std::vector<int>, 3> end;
+    for (int a = 0; a < 3; ++a) {
+      const double w = limit[size_t(order[size_t(a)])] - slack;  // as fits_build_volume
+      for (int q = 0; q < dims[size_t(a)]; ++q) end[size_t(a)].push_back(longest(a, q, w));
+    }
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x) {
+          const std::array<int, 3> lo{x, y, z}, hi{end[0][size_t(x)], end[1][size_t(y)], end[2][size_t(z)]};
+          if (hi[0] <= x || hi[1] <= y || hi[2] <= z) continue;
+          if (const int64_t n = count(lo, hi); n > 0) all.push_back({lo, hi, n});
+        }
+  } while (std::next_permutation(order.begin(), order.end()));
+  std::sort(all.begin(), all.end(), [](const CellWindow& a, const CellWindow& b) {
+    return a.count != b.count ? a.count > b.count : std::tie(a.lo, a.hi) < std::tie(b.lo, b.hi);
+  });
+  all.erase(std::unique(all.begin(), all.end(),
+                        [](const CellWindow& a, const CellWindow& b) { return a.lo == b.lo && a.hi == b.hi; }),
+            all.end());
+  return all;
+}
+
+bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits) {
+  const int64_t cells = layout.cell_count();
+  std::vector<uint8_t> in_base(size_t(cells), 0);
+  for (int64_t c = 0; c < cells; ++c) in_base[size_t(c)] = layout.labels[size_t(c)] == base;
+  const std::vector<CellWindow> windows = fitting_windows(layout.dims, in_base, boxes, limits.limit, limits.slack);
+  if (windows.empty()) return false;
+  const CellWindow& w = windows.front();
+  std::vector<CellIndex> out;
+  for (int64_t c = 0; c < cells; ++c)
+    if (in_base[size_t(c)] && !w.contains(layout.dims, CellIndex(c))) out.push_back(CellIndex(c));
+  if (out.empty() || int64_t(out.size()) > limits.max_cells) return out.empty();
+  std::vector<MaterialBox> part_box(size_t(layout.part_count) + 1);
+  for (int64_t c = 0; c < cells; ++c) part_box[size_t(layout.labels[size_t(c)])].add(boxes[size_t(c)]);
+  // Farthest from the window first: the base stays connected while it shrinks.
+  auto distance = [&](CellIndex c) {
+    int d = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int q = coord(layout.dims, c, a);
+      d += std::max(0, w.lo[size_t(a)] - q) + std::max(0, q + 1 - w.hi[size_t(a)]);
+    }
+    return d;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](CellIndex a, CellIndex b) { return distance(a) > distance(b); });
+  const std::vector<PartId> before = layout.labels;
+  VerifyOptions verify;
+  verify.group_size = limits.group_size;
+  for (int pass = 0; pass < 3 && !out.empty(); ++pass) {
+    std::vector<CellIndex> left;
+    for (CellIndex c : out) {
+      bool moved = false;
+      for (int e = 0; e < 6 && !moved; ++e) {
+        const CellIndex q = layout.neighbour(c, e);
+        if (q < 0) continue;
+        const PartId to = layout.labels[size_t(q)];
+        if (to == 0 || to == base) continue;
+        MaterialBox b = part_box[size_t(to)];
+        b.add(boxes[size_t(c)]);
+        if (!fits_build_volume(b, limits.limit, limits.slack)) continue;
+        layout.labels[size_t(c)] = to;
+        if (verify_interlocking(layout, verify).ok) {
+          part_box[size_t(to)] = b;
+          moved = true;
+        } else {
+          layout.labels[size_t(c)] = base;
+        }
+      }
+      if (!moved) left.push_back(c);
+    }
+    if (left.size() == out.size()) break;
+    out = std::move(left);
+  }
+  if (!out.empty()) layout.labels = before;
+  return out.empty();
+}
+
+}  // namespace interlock::detail

@@ -1,0 +1,42 @@
+// gather_base.h — a base that misses the build volume by a little (random growth leaves a
+// few of its cells scattered about): its cells outside the best box that fits move to the
+// neighbouring parts, each move checked by the exact verifier (private to src/stages).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "interlock/material_boxes.h"
+#include "interlock/parts.h"
+
+namespace interlock::detail {
+
+/// A window of grid cells [lo, hi) and how many cells of a mask it holds.
+struct CellWindow {
+  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  int64_t count = 0;
+  bool contains(const std::array<int, 3>& dims, CellIndex c) const;
+};
+
+/// Every window holding cells of `mask` whose cells' boxes (`boxes`, per cell) fit `limit`
+/// less `slack` in some axis order: from each start cell, the longest window per axis.
+/// Most cells first, ties in a fixed order.
+std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                                        const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit,
+                                        double slack);
+
+struct GatherLimits {
+  std::array<double, 3> limit{0, 0, 0};  ///< the build volume, in the boxes' units
+  double slack = 0;                       ///< as fits_build_volume's
+  int group_size = 3;
+  int64_t max_cells = 40;  ///< a base with more cells outside its best window is left alone
+};
+
+/// Moves the cells of part `base` outside its best fitting window, farthest first, to a
+/// neighbouring part (not 0, not the base) whose box still fits, keeping each move only
+/// when verify_interlocking (without a volume) passes. True when every such cell moved:
+/// the base then fits by construction. On false the layout is unchanged.
+bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits);
+
+}  // namespace interlock::detail
