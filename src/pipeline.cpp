@@ -42,7 +42,13 @@ VoxelCounts count(const VoxelGrid& grid) {
 }  // namespace
 
 namespace {
-Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage);
+/// What a run on one grid leaves for the next: the counts the automatic part count tried
+/// when it found none.
+struct GridLog {
+  std::vector<PipelineResult::CountTried> tried;
+};
+Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
+                                         GridLog* log = nullptr);
 }
 
 Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
@@ -50,19 +56,19 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
   // Finer and finer grids when no layout is found: a thin model has too few internal
   // voxels at the default resolution for any count, a large one needs more, smaller voxels
   // to give parts that fit. Each grid gets its share of the time limit.
-  std::vector<PipelineResult::CountTried> tried;
+  GridLog log;
   std::string why;
   const size_t grids = std::size(kAutoResolutionFactors);
+  Stopwatch watch;
   for (size_t g = 0; g < grids; ++g) {
     PipelineOptions o = options;
     o.grid.resolution = int(std::lround(options.grid.resolution * kAutoResolutionFactors[g]));
-    o.extraction.time_limit_s = options.extraction.time_limit_s / double(grids);
-    auto r = run_pipeline_once(o, on_stage);
-    if (r) {
-      tried.insert(tried.end(), r.value().counts_tried.begin(), r.value().counts_tried.end());
-      r.value().counts_tried = std::move(tried);
-      return r;
-    }
+    // Each grid gets an equal share of the time left: a grid that ends early (too few
+    // internal voxels for any count, say) hands its time on to the finer ones.
+    const double left = options.extraction.time_limit_s - watch.seconds();
+    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s) / double(grids - g);
+    auto r = run_pipeline_once(o, on_stage, &log);
+    if (r) return r;  // its counts_tried has the coarser grids' counts first
     // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
     // limit (the clearance, the lattice) ends the search with what the coarser one said.
     if (r.error().code != ErrorCode::NoSolution) {
@@ -77,7 +83,8 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageC
 }
 
 namespace {
-Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage) {
+Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
+                                         GridLog* log) {
   PipelineResult r;
   r.build_volume_mm = options.build_volume_mm;
   r.build_volume_source = options.build_volume_source;
@@ -220,6 +227,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
                         attempt.extraction.parts < options.max_auto_parts &&
                         int64_t(attempt.extraction.parts + 1) * 2 <= domain &&
                         options.extraction.time_limit_s - search.seconds() > 0.05;
+      if (!more && log) log->tried.insert(log->tried.end(), r.counts_tried.begin(), r.counts_tried.end());
       if (!more)
         return options.auto_parts ? make_error(st.error().code, st.error().message + " (automatic part count: tried " +
                                                                     std::to_string(first) + " to " +
@@ -246,6 +254,9 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
                          "); made other parts (" + std::to_string(retry + 1) + ")");
     attempt.grid.seed += 0x51ed270b27e4d1a5ull;  // only the part search uses the seed from here on
   }
+
+  // The counts the coarser grids tried come first in the report and assembly.json.
+  if (log) r.counts_tried.insert(r.counts_tried.begin(), log->tried.begin(), log->tried.end());
 
   // 13. The output folder: part_NN.stl in assembled position, assembly.json; all or nothing.
   if (!options.output_dir.empty()) {

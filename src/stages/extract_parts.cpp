@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <string>
 
@@ -169,9 +170,11 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
     out.seconds = watch.seconds();
     return out;
   }
+  char took[32];
+  std::snprintf(took, sizeof took, "%.1f", watch.seconds());
   return make_error(ErrorCode::NoSolution,
-                    "no interlocking layout of " + std::to_string(options.parts) + " parts found in " +
-                        std::to_string(int(watch.seconds() + 0.5)) + " s; try fewer parts (--parts), a finer grid " +
+                    "no interlocking layout of " + std::to_string(options.parts) + " parts found in " + took +
+                        " s; try fewer parts (--parts), a finer grid " +
                         "(--resolution), a larger --group-size, or another --seed");
 }
 

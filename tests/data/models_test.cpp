@@ -162,9 +162,13 @@ TEST(SharedModels, AutomaticCountTriesAFinerGridForAThinModel) {
   test::TempDir d;
   test::CommandResult r = test::run_interlock({dir + "/models/fertility.off", "--longest", "200", "-o", d.file("out")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("part count   automatic: resolution 18:"), std::string::npos) << r.out;
+  // The report lists the counts of every grid tried, the coarse one's first.
+  EXPECT_NE(r.out.find("part count   automatic: resolution 12: 2 (no)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; resolution 18: 2 (ok)"), std::string::npos) << r.out;
   std::ifstream in(d.file("out/assembly.json"));
   const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["part_count"]["tried"].front()["resolution"], 12);
+  EXPECT_NE(j["part_count"]["tried"].front()["outcome"], "ok");
   EXPECT_EQ(j["part_count"]["tried"].back()["resolution"], 18);
   EXPECT_EQ(j["part_count"]["tried"].back()["outcome"], "ok");
   for (const auto& part : j["parts"])
