@@ -55,7 +55,7 @@ struct PipelineOptions {
   int max_auto_parts = 30;
   /// No --resolution / --voxel-size: when no layout is found at the resolution (no count
   /// with auto_parts), the run is made again on finer grids (kAutoResolutionFactors), each
-  /// with its share of the time limit.
+  /// with an equal share of the time limit left.
   bool auto_resolution = false;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)

@@ -72,7 +72,8 @@ OPTIONS
         smaller parts and more cutting seams. Without --resolution and --voxel-size, a
         model for which no layout is found at 12 (no part count, with the automatic
         count) is tried again at 18 and 24 (a thin model has too few internal voxels at
-        12), each grid with a third of --time-limit.
+        12), each grid with an equal share of what is left of --time-limit (a grid
+        that ends early hands its time on).
 
     --voxel-size MM
         Use this voxel edge length in mm instead of --resolution.
