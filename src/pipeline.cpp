@@ -49,6 +49,7 @@ struct GridLog {
 };
 Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
                                          GridLog* log = nullptr);
+Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done);
 }
 
 Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
@@ -114,7 +115,27 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
                             "models from 1 mm to 100 m (check --unit and --scale)");
     }
   }
+  // A model a few millimetres long is most often a file in other units (the tool reads mm).
+  if (const Vec3 s = r.input.bbox_mm.size(); std::max({s.x, s.y, s.z}) < kSmallModelMm) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the model is only %.3g mm long; if its file is not in millimetres, give --unit or --longest MM",
+                  std::max({s.x, s.y, s.z}));
+    r.warnings.push_back(buf);
+  }
   done("load");
+
+  // 1'. Without --parts, a model that fits the build volume as it is stays whole: the
+  //     smallest part count is 1, and the run writes the checked model as its one part.
+  if (options.auto_parts && !options.stop_before_extraction && !options.stop_before_csg &&
+      fits_build_volume_whole(r.input.bbox_mm.size(), options.build_volume_mm)) {
+    r.input_mesh = loaded.mesh;
+    if (Status st = make_whole_part(r, loaded.mesh, options); !st) return st.error();
+    r.model = std::move(loaded.mesh);
+    r.counts_tried.push_back({1, 0, "ok"});
+    done("whole");
+    if (Status st = write_outputs(r, options, done); !st) return st.error();
+    return r;
+  }
 
   // 2-3. Voxel size and placement with the fewest undesired partial voxels; K-subdivided
   //      ray parity and the local shape of every voxel.
@@ -257,7 +278,11 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 
   // The counts the coarser grids tried come first in the report and assembly.json.
   if (log) r.counts_tried.insert(r.counts_tried.begin(), log->tried.begin(), log->tried.end());
+  if (Status st = write_outputs(r, options, done); !st) return st.error();
+  return r;
+}
 
+Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
   // 13. The output folder: part_NN.stl in assembled position, assembly.json; all or nothing.
   if (!options.output_dir.empty()) {
     if (auto sha = detail::sha256_file(options.input)) r.input_sha256 = *sha;
@@ -301,13 +326,13 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
       files.push_back({"preview.png", std::move(png)});
     }
     files.push_back({"assembly.json", assembly_document(r, options) + "\n"});
-    if (Status st = write_output_folder(options.output_dir, files, options.force); !st) return st.error();
+    if (Status st = write_output_folder(options.output_dir, files, options.force); !st) return st;
     r.written = true;
     r.output_dir = options.output_dir;
     done("write");
   }
   r.peak_rss_kib = peak_rss_kib();
-  return r;
+  return Ok{};
 }
 
 }  // namespace

@@ -50,10 +50,24 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
   if (r.cut.slivers > 0)
     r.warnings.push_back("dropped " + std::to_string(r.cut.slivers) + " loose crumbs of the model at the seams (" +
                          std::to_string(r.cut.sliver_volume_mm3) + " mm^3 in all)");
-  const std::array<int, 3> fit_voxels = full_build_volume(options.build_volume_mm, h);
+  if (Status st = place_parts_for_print(r, options); !st) return st;
+  const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
+  if (c == 0 && std::abs(loss) > 1e-4 * r.cut.model_volume_mm3)
+    r.warnings.push_back("the parts' volumes differ from the model's by " +
+                         std::to_string(100 * loss / r.cut.model_volume_mm3) + "% without clearance");
+  if (r.cut.fallbacks > 0)
+    r.warnings.push_back(std::to_string(r.cut.fallbacks) + " parts needed a slower CSG method (epeck or nef)");
+  r.has_geometry = true;
+  if (done) done("csg");
+  return Ok{};
+}
+
+Status place_parts_for_print(PipelineResult& r, const PipelineOptions& options) {
+  const PartLayout& layout = r.parts.layout;
+  r.part_files.clear();
   for (int k = 1; k <= layout.part_count; ++k) {
     const CutPart& part = r.cut.parts[size_t(k - 1)];
-    if (fit_voxels[0] > 0) {
+    if (options.build_volume_mm[0] > 0) {
       std::array<double, 3> size{part.bbox.size().x, part.bbox.size().y, part.bbox.size().z};
       std::array<double, 3> limit = options.build_volume_mm;
       std::sort(size.begin(), size.end());
@@ -87,14 +101,44 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
     for (const PrintPose& pose : r.print_poses) boxes.push_back(bounding_box(pose.mesh.vertices));
     r.plates = arrange_plates(boxes, options.build_volume_mm);
   }
-  const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
-  if (c == 0 && std::abs(loss) > 1e-4 * r.cut.model_volume_mm3)
-    r.warnings.push_back("the parts' volumes differ from the model's by " +
-                         std::to_string(100 * loss / r.cut.model_volume_mm3) + "% without clearance");
-  if (r.cut.fallbacks > 0)
-    r.warnings.push_back(std::to_string(r.cut.fallbacks) + " parts needed a slower CSG method (epeck or nef)");
+  return Ok{};
+}
+
+bool fits_build_volume_whole(const Vec3& size, const std::array<double, 3>& build_volume_mm) {
+  if (!(build_volume_mm[0] > 0)) return false;
+  std::array<double, 3> e{size.x, size.y, size.z}, w = build_volume_mm;
+  std::sort(e.begin(), e.end());
+  std::sort(w.begin(), w.end());
+  for (int a = 0; a < 3; ++a)
+    if (e[size_t(a)] > w[size_t(a)]) return false;
+  return true;
+}
+
+Status make_whole_part(PipelineResult& r, const TriMesh& model, const PipelineOptions& options) {
+  // The checked model is the one part, rounded to float32 as its STL will hold it (and
+  // repaired locally where the rounding folds it). Its layout has one part and no cells.
+  CutPart part;
+  part.mesh = round_to_float(model);
+  int repairs = 0;
+  if (const std::string defect = settle_rounded_mesh(part.mesh, repairs); !defect.empty())
+    return make_error(ErrorCode::GeometryFailure, "the model as one part: " + defect);
+  if (const std::string defect = part_mesh_defect(part.mesh); !defect.empty())
+    return make_error(ErrorCode::GeometryFailure, "the model as one part: " + defect);
+  part.volume_mm3 = signed_volume(part.mesh);
+  part.bbox = bounding_box(part.mesh.vertices);
+  part.method = "none";
+  r.whole = true;
+  r.cut = CutReport{};
+  r.cut.rounding_repairs = repairs;
+  r.cut.model_volume_mm3 = r.cut.parts_volume_mm3 = part.volume_mm3;
+  r.cut.parts.push_back(std::move(part));
+  r.parts = ExtractResult{};
+  r.parts.layout.part_count = 1;
+  r.parts.layout.directions = {-1};
+  r.initial_layout = r.parts.layout;
+  r.has_parts = true;
+  if (Status st = place_parts_for_print(r, options); !st) return st;
   r.has_geometry = true;
-  if (done) done("csg");
   return Ok{};
 }
 

@@ -22,6 +22,20 @@ nlohmann::ordered_json counts(const VoxelCounts& c, bool classified) {
 nlohmann::ordered_json parts_object(const PipelineResult& r) {
   if (!r.has_parts) return nullptr;
   const PartLayout& layout = r.parts.layout;
+  if (r.whole) {
+    // The model as it is: no voxels, nothing interlocks, nothing to verify.
+    const CutPart& cut = r.cut.parts.front();
+    return {{"count", 1},
+            {"whole_model", true},
+            {"verified", nullptr},
+            {"list",
+             {{{"rank", 1},
+               {"removal_direction", nullptr},
+               {"file", r.part_files.front()},
+               {"volume_mm3", cut.volume_mm3},
+               {"bbox_mm", {{cut.bbox.min.x, cut.bbox.min.y, cut.bbox.min.z}, {cut.bbox.max.x, cut.bbox.max.y, cut.bbox.max.z}}},
+               {"csg", cut.method}}}}};
+  }
   std::vector<int64_t> size(size_t(layout.part_count) + 1, 0), internal(size_t(layout.part_count) + 1, 0);
   for (PartId l : layout.labels) ++size[size_t(l)];
   for (PartId l : r.initial_layout.labels) ++internal[size_t(l)];
@@ -138,8 +152,14 @@ nlohmann::ordered_json steps_array(const PipelineResult& r) {
 
 nlohmann::ordered_json part_count_object(const PipelineResult& r) {
   nlohmann::ordered_json tried = nlohmann::ordered_json::array();
-  for (const auto& t : r.counts_tried) tried.push_back({{"parts", t.parts}, {"resolution", t.resolution}, {"outcome", t.outcome}});
-  return {{"automatic", !r.counts_tried.empty()}, {"parts", r.has_parts ? r.parts.layout.part_count : 0}, {"tried", tried}};
+  for (const auto& t : r.counts_tried)
+    tried.push_back({{"parts", t.parts},
+                     {"resolution", t.resolution > 0 ? nlohmann::ordered_json(t.resolution) : nlohmann::ordered_json(nullptr)},
+                     {"outcome", t.outcome}});
+  return {{"automatic", !r.counts_tried.empty()},
+          {"parts", r.has_parts ? r.parts.layout.part_count : 0},
+          {"whole_model", r.whole},
+          {"tried", tried}};
 }
 
 nlohmann::ordered_json build_volume_object(const PipelineResult& r) {
@@ -197,7 +217,9 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   j["build_volume_mm"] = base["build_volume_mm"];
   j["build_volume"] = build_volume_object(r);
   j["part_count"] = part_count_object(r);
-  j["grid"] = base["grid"];
+  // A whole model has no grid: one part, no cells (read_assembly knows the form).
+  j["whole_model"] = r.whole;
+  j["grid"] = r.whole ? ordered_json(nullptr) : base["grid"];
   j["labels"] = base["labels"];
   j["solid"] = base["solid"];
   j["parts"] = parts;
@@ -211,7 +233,7 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   j["clearance_mm"] = o.solids.clearance_mm;
   j["seed"] = o.grid.seed;
   j["options"] = options_object(o);
-  j["verified"] = r.verification.ok;
+  j["verified"] = r.whole ? ordered_json(nullptr) : ordered_json(r.verification.ok);
   j["geometry"] = geometry_object(r);
   j["timings_s"] = timings_object(r, o.reproducible);
   // One top-level field per line, each value compact: diffable, and the labels stay short.
@@ -233,8 +255,8 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
       {"version", 1},
       {"input", mesh_report_object(r.input)},
       {"options", options_object(o)},
-      {"grid",
-       {{"origin_mm", {r.grid.origin.x, r.grid.origin.y, r.grid.origin.z}},
+      {"grid", r.whole ? ordered_json(nullptr) : ordered_json{
+       {"origin_mm", {r.grid.origin.x, r.grid.origin.y, r.grid.origin.z}},
         {"voxel_size_mm", r.grid.voxel_size},
         {"dims", r.grid.dims},
         {"subsamples", r.grid.subsamples_per_axis},

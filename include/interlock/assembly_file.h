@@ -25,6 +25,9 @@ struct AssemblyFile {
   double voxel_size_mm = 0;
   std::array<double, 3> build_volume_mm{0, 0, 0};
   std::vector<std::string> part_files;  ///< per rank, relative to the folder
+  /// "whole_model": the model fit the build volume as it was, one part, no grid (then
+  /// "grid" is null, "labels" and "solid" empty, and the layout has no cells).
+  bool whole = false;
 };
 
 /// Reads DIR/assembly.json. InvalidInput naming the file and the defect when it is

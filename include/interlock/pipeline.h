@@ -121,6 +121,10 @@ struct PipelineResult {
   PlateLayout plates;                   ///< the print poses on build plates (parts.3mf)
   bool written = false;        ///< the output folder was written
   std::string output_dir;      ///< where
+  /// The model fit the build volume as it is and no --parts was given: one part, the
+  /// checked model itself; no voxels, no CSG, nothing to interlock (verification stays
+  /// false: there is no assembly to verify).
+  bool whole = false;
 };
 
 using StageCallback = std::function<void(const StageTime&)>;
@@ -135,6 +139,17 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
 /// Stages 11-12 on a result with parts: clearance, part solids, CSG, the checks (every
 /// part clean, within the build volume). Fails like run_pipeline.
 Status make_geometry(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done = {});
+
+/// Whether a box of this size fits the build volume in some axis-aligned orientation
+/// (false without a build volume).
+bool fits_build_volume_whole(const Vec3& size, const std::array<double, 3>& build_volume_mm);
+
+/// After CSG (or make_whole_part): every part checked against the build volume, named,
+/// turned to its print pose and placed on the build plates. Fails like run_pipeline.
+Status place_parts_for_print(PipelineResult& r, const PipelineOptions& options);
+/// The model (checked, in mm) as the one part of a run whose model fits the build volume
+/// as it is: r.whole, a layout of one part without cells, the print pose and plate.
+Status make_whole_part(PipelineResult& r, const TriMesh& model, const PipelineOptions& options);
 
 /// The run report as JSON (what `interlock --json` prints).
 std::string pipeline_report_json(const PipelineResult& result, const PipelineOptions& options);
@@ -157,6 +172,8 @@ std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double vox
 /// The longest side a model may have, in mm after --unit and --scale (else exit 2).
 constexpr double kMinModelMm = 1;
 constexpr double kMaxModelMm = 1e5;
+/// Below this longest side (mm) the run warns that the file's unit may not be mm.
+constexpr double kSmallModelMm = 10;
 /// The automatic part count's first guess (a lower bound from the boxes' volumes).
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options);
 /// Each count the automatic part count tries gets time_limit / this, and all counts at one

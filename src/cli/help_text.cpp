@@ -157,8 +157,9 @@ OPTIONS
         over the printer's, at least 2) upwards to 30 (or two internal voxels per part),
         each count with a quarter of --time-limit and all of them within it, then on
         finer grids (see --resolution); the report lists the counts and grids tried.
-        Without a build volume
-        (--printer none): 6. The parts are made from the internal voxels
+        A model that fits the build volume as it is stays whole: one part, the checked
+        model itself (no voxels, no CSG; assembly.json says "whole_model"). Without a
+        build volume (--printer none): 6. The parts are made from the internal voxels
         and numbered in disassembly order: part 1 (the key) comes out first, then part 2,
         and so on; each leaves in one straight move along its own direction.
 

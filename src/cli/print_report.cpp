@@ -14,6 +14,9 @@ std::string fixed(double v, int digits = 3) {
   return buf;
 }
 
+void print_voxel_stages(std::ostream& out, const PipelineResult& r);
+void print_parts(std::ostream& out, const PipelineResult& r);
+
 }  // namespace
 
 void print_mesh_report(std::ostream& out, const MeshReport& r) {
@@ -44,6 +47,12 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
   out << "input        " << in.path << " (" << in.format << "): " << in.vertices << " vertices, " << in.triangles
       << " faces, " << fixed(in.volume_mm3) << " mm^3, " << fixed(s.x) << " x " << fixed(s.y) << " x " << fixed(s.z)
       << " mm" << (in.verdict == "ok" ? "" : ", " + in.verdict) << "\n";
+  if (!r.whole) print_voxel_stages(out, r);
+  print_parts(out, r);
+}
+
+namespace {
+void print_voxel_stages(std::ostream& out, const PipelineResult& r) {
   out << "grid         " << r.grid.dims[0] << " x " << r.grid.dims[1] << " x " << r.grid.dims[2] << " voxels of "
       << fixed(r.grid.voxel_size, 4) << " mm, " << r.grid.subsamples_per_axis << " subsamples per edge (trial "
       << r.chosen_trial + 1 << " of " << r.grid_trials << ")\n";
@@ -61,6 +70,9 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
       << " weak, " << r.shape_edges[0] << " none\n";
   out << "saliency     eps " << fixed(r.saliency.epsilon_mm, 4) << " mm on " << r.saliency.evaluated_vertices
       << " vertices; " << r.saliency_edges << " boundary voxel pairs, " << r.strong_saliency_edges << " strongly salient\n";
+}
+
+void print_parts(std::ostream& out, const PipelineResult& r) {
   const BuildVolumeSource& bv = r.build_volume_source;
   if (r.build_volume_mm[0] > 0) {
     out << "build volume " << fixed(r.build_volume_mm[0], 1) << " x " << fixed(r.build_volume_mm[1], 1) << " x "
@@ -73,7 +85,9 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
   } else {
     out << "build volume none (no limit on the part size)\n";
   }
-  if (!r.counts_tried.empty()) {
+  if (r.whole) {
+    out << "part count   automatic: 1 (the model fits the build volume as it is; --parts N splits it anyway)\n";
+  } else if (!r.counts_tried.empty()) {
     out << "part count   automatic:";
     for (size_t i = 0; i < r.counts_tried.size(); ++i) {
       const auto& t = r.counts_tried[i];
@@ -82,7 +96,9 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
     }
     out << "\n";
   }
-  if (r.has_parts) {
+  if (r.has_parts && r.whole) {
+    out << "parts        1 part, the model whole: nothing interlocks, no voxels, no CSG\n";
+  } else if (r.has_parts) {
     const PartLayout& layout = r.parts.layout;
     std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
     for (PartId l : layout.labels) ++size[size_t(l)];
@@ -102,7 +118,8 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
   if (r.has_geometry) {
     const CutReport& c = r.cut;
     const double loss = c.model_volume_mm3 - c.parts_volume_mm3;
-    out << "geometry     model " << fixed(c.model_volume_mm3) << " mm^3, parts " << fixed(c.parts_volume_mm3)
+    if (!r.whole)
+      out << "geometry     model " << fixed(c.model_volume_mm3) << " mm^3, parts " << fixed(c.parts_volume_mm3)
         << " mm^3 (clearance takes " << fixed(loss) << " mm^3, " << fixed(100 * loss / c.model_volume_mm3) << "%); "
         << r.mating_faces << " mating voxel faces\n";
     for (int k = 1; k <= r.parts.layout.part_count; ++k) {
@@ -111,8 +128,9 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
       const int dir = r.parts.layout.directions[size_t(k - 1)];
       out << "  " << r.part_files[size_t(k - 1)] << "  " << fixed(p.volume_mm3, 1) << " mm^3, " << fixed(box.x, 1) << " x "
           << fixed(box.y, 1) << " x " << fixed(box.z, 1) << " mm, " << p.mesh.triangles.size() << " triangles, "
-          << (dir >= 0 ? std::string("removed along ") + direction_name(dir) : std::string("the base, stays last")) << " ("
-          << p.method << ")\n";
+          << (r.whole ? std::string("the whole model")
+              : dir >= 0 ? std::string("removed along ") + direction_name(dir) : std::string("the base, stays last"))
+          << " (" << p.method << ")\n";
     }
     out << "assembly    ";
     int step = 0;
@@ -122,7 +140,7 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
       out << ++step << ". " << st.text << "\n";
     }
     if (r.written)
-      out << "written      " << r.part_files.size() << " parts (part_NN.stl assembled, print/part_NN.stl turned for "
+      out << "written      " << r.part_files.size() << (r.part_files.size() == 1 ? " part" : " parts") << " (part_NN.stl assembled, print/part_NN.stl turned for "
           << "printing) and assembly.json in " << r.output_dir << "\n";
     else out << "written      nothing (no -o DIR given)\n";
   }
@@ -135,4 +153,5 @@ void print_pipeline_summary(std::ostream& out, const PipelineResult& r) {
   out << " total " << fixed(total) << " s; peak memory " << r.peak_rss_kib / 1024 << " MiB\n";
 }
 
+}  // namespace
 }  // namespace interlock::cli

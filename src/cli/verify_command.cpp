@@ -26,7 +26,11 @@ int run_verify(const std::string& dir, bool json, std::ostream& out, std::ostrea
     }
   VerifyOptions v;
   v.group_size = a.group_size;
-  VerifyReport report = verify_interlocking(a.layout, v);
+  // A whole model (it fit the build volume as it was) has no assembly to verify; its part
+  // file, the build volume and parts.3mf are checked like any other.
+  VerifyReport report;
+  report.ok = true;
+  if (!a.whole) report = verify_interlocking(a.layout, v);
   // The build volume is checked on the part files themselves (what gets printed): a
   // part's voxel box may overhang the printer where its end voxels are partly empty.
   if (a.build_volume_mm[0] > 0)
@@ -89,7 +93,7 @@ int run_verify(const std::string& dir, bool json, std::ostream& out, std::ostrea
   }
   if (json) {
     out << "{\"format\": \"interlock-verify\", \"version\": 1, \"verified\": " << (report.ok ? "true" : "false")
-        << ", \"parts\": " << a.layout.part_count << ", \"group_size\": " << a.group_size << ", \"failures\": [";
+        << ", \"parts\": " << a.layout.part_count << ", \"whole_model\": " << (a.whole ? "true" : "false") << ", \"group_size\": " << a.group_size << ", \"failures\": [";
     for (size_t i = 0; i < report.failures.size(); ++i) {
       std::string m = report.failures[i].message;
       for (char& ch : m)
@@ -97,6 +101,8 @@ int run_verify(const std::string& dir, bool json, std::ostream& out, std::ostrea
       out << (i ? ", " : "") << "{\"check\": \"" << report.failures[i].check << "\", \"message\": \"" << m << "\"}";
     }
     out << "]}\n";
+  } else if (report.ok && a.whole) {
+    out << dir << ": verified: 1 part, the model whole (it fits the build volume; nothing interlocks)\n";
   } else if (report.ok) {
     out << dir << ": verified: " << a.layout.part_count << " parts, group size " << a.group_size << ", disassembly";
     for (int k = 1; k < a.layout.part_count; ++k) out << " " << k << direction_name(a.layout.directions[size_t(k - 1)]);

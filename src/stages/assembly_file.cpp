@@ -48,6 +48,20 @@ Result<AssemblyFile> read_assembly(const std::string& dir) {
   try {
     if (j.value("format", "") != "interlock-assembly") return bad("not an interlock assembly (\"format\")");
     if (j.value("version", 0) != 1) return bad("unsupported version (this build reads version 1)");
+    if (j.value("whole_model", false)) {
+      // One part, the model whole: no grid, nothing interlocks.
+      if (!j.at("grid").is_null()) return bad("a whole_model assembly has no grid (\"grid\" must be null)");
+      const auto& parts = j.at("parts");
+      if (parts.size() != 1) return bad("a whole_model assembly has exactly one part");
+      if (j.contains("build_volume_mm") && !j["build_volume_mm"].is_null())
+        for (int k = 0; k < 3; ++k) a.build_volume_mm[size_t(k)] = j["build_volume_mm"].at(size_t(k)).get<double>();
+      a.whole = true;
+      a.group_size = j.value("group_size", 3);
+      a.layout.part_count = 1;
+      a.layout.directions = {-1};
+      a.part_files = {parts.at(0).value("file", std::string("part_01.stl"))};
+      return a;
+    }
     const auto& grid = j.at("grid");
     a.voxel_size_mm = grid.at("voxel_size_mm").get<double>();
     PartLayout& layout = a.layout;

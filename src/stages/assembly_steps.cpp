@@ -27,7 +27,9 @@ std::vector<AssemblyStep> assembly_steps(const PartLayout& layout, const std::ve
     s.part = k;
     for (int j = k + 1; j <= n; ++j)
       if (adjacent[size_t(k)][size_t(j)]) s.touches.push_back(j);
-    if (k == n) {
+    if (n == 1) {
+      s.text = "place " + name(k) + " (the whole model: nothing to assemble)";
+    } else if (k == n) {
       s.text = "place " + name(k) + " (the base)";
     } else {
       const int removal = layout.directions[size_t(k - 1)];

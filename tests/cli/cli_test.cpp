@@ -214,6 +214,51 @@ TEST(Cli, AutomaticPartCountIsTheSmallestThatFits) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["part_count"]["parts"], 3);
 }
 
+// A model that fits the build volume as it is: the smallest count is 1, the model itself
+// (no voxels, no CSG), written and checked like any part; --parts splits it anyway.
+TEST(Cli, AModelThatFitsStaysWhole) {
+  test::TempDir d;
+  const RawMesh box = test::make_box({0, 0, 0}, {160, 60, 40});
+  test::write_binary_stl(d.file("b.stl"), box);
+  test::CommandResult r = run_interlock({d.file("b.stl"), "-o", d.file("out")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("part count   automatic: 1 (the model fits the build volume as it is"), std::string::npos) << r.out;
+  std::ifstream in(d.file("out/assembly.json"));
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["whole_model"], true);
+  EXPECT_EQ(j["part_count"]["parts"], 1);
+  EXPECT_TRUE(j["grid"].is_null());
+  EXPECT_TRUE(j["verified"].is_null());  // nothing interlocks: nothing was verified
+  ASSERT_EQ(j["parts"].size(), 1u);
+  EXPECT_NEAR(j["parts"][0]["volume_mm3"].get<double>(), 160.0 * 60 * 40, 1e-6);
+  EXPECT_NEAR(j["parts"][0]["print"]["bed_area_mm2"].get<double>(), 160.0 * 60, 1e-6);  // the largest face down
+  ASSERT_EQ(j["assembly_steps"].size(), 1u);
+  EXPECT_EQ(j["assembly_steps"][0]["action"], "place");
+  for (const char* f : {"part_01.stl", "print/part_01.stl", "parts.3mf", "assembly.glb", "preview.png"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(d.file(std::string("out/") + f))) << f;
+  auto back = read_assembly(d.file("out"));
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_TRUE(back.value().whole);
+  r = run_interlock({"verify", d.file("out")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("verified: 1 part, the model whole"), std::string::npos) << r.out;
+  // The part file is still checked: one that no longer fits fails.
+  test::write_binary_stl(d.file("out/part_01.stl"), test::make_box({0, 0, 0}, {180, 60, 40}));
+  r = run_interlock({"verify", d.file("out")});
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.err.find("more than the build volume"), std::string::npos) << r.err;
+  // A small model warns about its unit; --parts splits a model that fits.
+  test::write_binary_stl(d.file("s.stl"), test::make_box({0, 0, 0}, {4, 2, 2}));
+  r = run_interlock({d.file("s.stl"), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("only 4 mm long"), std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["parts"]["whole_model"], true);
+  r = run_interlock({d.file("b.stl"), "--parts", "2", "--resolution", "12", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["parts"]["count"], 2);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["part_count"]["whole_model"], false);
+}
+
 TEST(Cli, VersionExitsWith0) {
   test::CommandResult r = run_interlock({"--version"});
   EXPECT_EQ(r.exit_code, 0);
@@ -292,7 +337,7 @@ TEST(Cli, GeometryOptionsAreChecked) {
   r = run_interlock({d.file("t.stl"), "--clearance", "-1"});
   EXPECT_EQ(r.exit_code, 1);
   // A 104 mm torus at 16 voxels: h = 6.5 mm; a 4 mm clearance is more than half of it.
-  r = run_interlock({d.file("t.stl"), "--resolution", "16", "--clearance", "4"});
+  r = run_interlock({d.file("t.stl"), "--resolution", "16", "--parts", "4", "--clearance", "4"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("half the voxel size"), std::string::npos) << r.err;
   // 1 mm is allowed but warned about (over 10% of a voxel).
