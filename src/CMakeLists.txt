@@ -46,6 +46,7 @@ add_library(interlock_core STATIC
   stages/print_orientation.cpp
   stages/render_preview.cpp
   stages/attach_boundary.cpp
+  stages/attach_room.cpp
   stages/refine_seams.cpp
   stages/deform_fragments.cpp
   stages/sample_voxels.cpp

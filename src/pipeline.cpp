@@ -378,12 +378,19 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // First round: each internal voxel brings the boundary voxels nearest to it into its
   // part's box (expected_reach_in_voxels); then the uniform margins.
   std::vector<MaterialBox> reach;
+  std::vector<uint8_t> reach_domain;  // the internal voxels the parts are extracted from
   if (limited) {
-    reach = expected_reach_in_voxels(r.voxels, r.material, detail::largest_component(r.grid.dims, internal));
+    reach_domain = detail::largest_component(r.grid.dims, internal);
+    reach = expected_reach_in_voxels(r.voxels, r.material, reach_domain);
     for (int a = 0; a < 3; ++a) extract.build_volume_reach[size_t(a)] = options.build_volume_mm[size_t(a)] / r.grid.voxel_size;
   }
   const int first_round = limited ? -1 : 0;
   const int rounds = limited ? kBoundaryMarginVoxels + 1 : 1;
+  // A round whose boxes cannot hold the internal voxels (more cells than parts x box
+  // cells) cannot extract: it is skipped, and every round gets an equal share of the time
+  // the earlier ones left.
+  const int64_t domain = limited ? std::count(reach_domain.begin(), reach_domain.end(), uint8_t(1)) : 0;
+  Stopwatch rounds_watch;
   for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
     const int margin = round < 0 ? 0 : kBoundaryMarginVoxels - round;
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
@@ -393,7 +400,10 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     }
     extract.build_volume = volume.value();
     extract.reach = round < 0 ? &reach : nullptr;
-    extract.time_limit_s = options.extraction.time_limit_s / (rounds - first_round);
+    const double left = options.extraction.time_limit_s - rounds_watch.seconds();
+    extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / (rounds - round);
+    const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
+    if (limited && round >= 0 && round + 1 < rounds && double(domain) > box_cells * extract.parts) continue;
     for (int tries = 1; tries <= kAttachTries; ++tries) {
       extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
@@ -405,6 +415,26 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       ExtractResult parts = std::move(extracted.value());
       const PartLayout initial = parts.layout;
       AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
+      // A few voxels left for the build volume: their neighbouring parts make room
+      // (make_room_for_unattached), then the attachment goes on with what is left.
+      for (int pass = 0; pass < 3 && limited && !report.ok() && int64_t(report.unattached.size()) <= kRoomVoxels; ++pass) {
+        auto whole_parts = [&](const PartLayout& l) {
+          for (int k = 1; k <= l.part_count; ++k)
+            if (material_pieces(l, r.voxels, PartId(k)) != 1) return false;
+          return true;
+        };
+        const int64_t placed = make_room_for_unattached(parts.layout, report.unattached, r.material, options.build_volume_mm,
+                                                        extract.group_size, kRoomCells, whole_parts);
+        if (placed == 0) break;
+        report.attached += placed;
+        report.room_made += placed;
+        const AttachReport more = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
+        report.attached += more.attached;
+        report.weak += more.weak;
+        report.forced += more.forced;
+        report.passes += more.passes;
+        report.unattached = more.unattached;
+      }
       ++made;
       if (!have || worse(r.attach, report)) {
         r.boundary_margin_voxels = margin;

@@ -27,6 +27,7 @@ add_executable(interlock_unit_tests
   unit/render_preview_test.cpp
   unit/extract_parts_test.cpp
   unit/gather_base_test.cpp
+  unit/attach_room_test.cpp
   unit/attach_boundary_test.cpp
   unit/refine_seams_test.cpp
   unit/part_solids_test.cpp

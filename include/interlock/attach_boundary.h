@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "interlock/classify_voxels.h"
@@ -52,6 +53,7 @@ struct AttachReport {
   int64_t attached = 0;  ///< all attached voxels, the forced ones included
   int64_t forced = 0;    ///< attached by the forced pass
   int64_t weak = 0;      ///< attached over a weak connection (the fallback)
+  int64_t room_made = 0; ///< placed after a neighbouring part made room (make_room_for_unattached)
   std::vector<CellIndex> unattached;  ///< empty on success
   AttachRejections rejected;
   bool ok() const { return unattached.empty(); }
@@ -59,5 +61,15 @@ struct AttachReport {
 
 AttachReport attach_boundary_voxels(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes,
                                     const AttachOptions& options);
+
+/// Boundary voxels the attachment left (`left`, label 0): each joins a neighbouring part
+/// that then hands its cells outside its best fitting window to its own neighbours
+/// (gather_base, at most `max_cells` of them), kept only when the exact verifier passes
+/// with the build volume on the material (`material` per cell, mm). Returns the voxels
+/// placed; `left` keeps the others. Nothing changes without a build volume. `accept`, when
+/// set, must also pass for a repair to stay (the caller's own checks, e.g. whole material).
+int64_t make_room_for_unattached(PartLayout& layout, std::vector<CellIndex>& left, const std::vector<MaterialBox>& material,
+                                 const std::array<double, 3>& build_volume_mm, int group_size, int64_t max_cells,
+                                 const std::function<bool(const PartLayout&)>& accept = {});
 
 }  // namespace interlock

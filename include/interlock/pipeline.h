@@ -185,6 +185,10 @@ constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.
 constexpr int kAttachTries = 8;
+/// At most this many boundary voxels left over are placed by making room in their
+/// neighbouring parts (make_room_for_unattached), each repair moving at most kRoomCells.
+constexpr int64_t kRoomVoxels = 40;
+constexpr int64_t kRoomCells = 12;
 /// Peak resident set size of this process so far, KiB (0 where unknown).
 int64_t peak_rss_kib();
 

@@ -96,13 +96,17 @@ std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const st
   return all;
 }
 
-bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits) {
+bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits,
+                 CellIndex keep) {
   const int64_t cells = layout.cell_count();
   std::vector<uint8_t> in_base(size_t(cells), 0);
   for (int64_t c = 0; c < cells; ++c) in_base[size_t(c)] = layout.labels[size_t(c)] == base;
   const std::vector<CellWindow> windows = fitting_windows(layout.dims, in_base, boxes, limits.limit, limits.slack);
-  if (windows.empty()) return false;
-  const CellWindow& w = windows.front();
+  auto chosen = windows.begin();
+  if (keep >= 0)
+    chosen = std::find_if(windows.begin(), windows.end(), [&](const CellWindow& w) { return w.contains(layout.dims, keep); });
+  if (chosen == windows.end()) return false;
+  const CellWindow& w = *chosen;
   std::vector<CellIndex> out;
   for (int64_t c = 0; c < cells; ++c)
     if (in_base[size_t(c)] && !w.contains(layout.dims, CellIndex(c))) out.push_back(CellIndex(c));

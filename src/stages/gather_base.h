@@ -37,6 +37,9 @@ struct GatherLimits {
 /// neighbouring part (not 0, not the base) whose box still fits, keeping each move only
 /// when verify_interlocking (without a volume) passes. True when every such cell moved:
 /// the base then fits by construction. On false the layout is unchanged.
-bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits);
+/// With `keep` >= 0, the best window that holds the cell `keep` (a cell that cannot go
+/// anywhere else) is used instead.
+bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits,
+                 CellIndex keep = -1);
 
 }  // namespace interlock::detail
