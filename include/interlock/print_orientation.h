@@ -20,10 +20,14 @@ struct PrintPose {
   TriMesh mesh;             ///< the part in its print pose
 };
 
+/// A slicer's first layer (mm): faces this close to the bed carry the print's first lines.
+constexpr double kFirstLayerMm = 0.2;
+
 /// The pose above for `part`; `build_volume` x, y, z in mm (0 = no limit). Among the
 /// directions, the largest resting face wins; a pose that fits beats one that does not;
-/// between equal faces the lower pose wins, then the lowest direction and the first of the
-/// four turns about z.
+/// between equal faces (none flat, say: a whole organic model) the larger first-layer
+/// contact (the projected area of the faces facing the bed within kFirstLayerMm of it),
+/// then the lower pose, then the lowest direction and the first of the four turns about z.
 PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& build_volume);
 
 }  // namespace interlock

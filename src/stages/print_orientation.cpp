@@ -43,6 +43,9 @@ PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& bui
   const double tol = 1e-6 * scale;  // "on the extreme plane" (float32 STL coordinates)
   // Area of the faces lying in the part's extreme plane along d and facing d.
   std::array<double, 6> area{};
+  // Ties (no flat face: a whole organic model): the projected area of the faces facing d
+  // within a first layer of the extreme plane, what the slicer's first layer can hold.
+  std::array<double, 6> contact{};
   for (const auto& t : part.triangles) {
     const Vec3 a = part.vertices[size_t(t[0])], b = part.vertices[size_t(t[1])], c = part.vertices[size_t(t[2])];
     const Vec3 n = cross(b - a, c - a);
@@ -51,8 +54,11 @@ PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& bui
     for (int d = 0; d < 6; ++d) {
       const int axis = d >> 1;
       const double s = (d & 1) ? -1 : 1;
-      if (s * n[axis] < (1 - 1e-9) * len) continue;  // not facing d
       const double plane = (d & 1) ? box.min[axis] : box.max[axis];
+      if (s * n[axis] > 0 && std::abs(a[axis] - plane) <= kFirstLayerMm && std::abs(b[axis] - plane) <= kFirstLayerMm &&
+          std::abs(c[axis] - plane) <= kFirstLayerMm)
+        contact[size_t(d)] += 0.5 * s * n[axis];
+      if (s * n[axis] < (1 - 1e-9) * len) continue;  // not facing d
       if (std::abs(a[axis] - plane) <= tol && std::abs(b[axis] - plane) <= tol && std::abs(c[axis] - plane) <= tol)
         area[size_t(d)] += 0.5 * len;
     }
@@ -61,7 +67,7 @@ PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& bui
   const bool limited = build_volume[0] > 0;
   PrintPose best;
   bool have = false;
-  double best_height = 0;
+  double best_height = 0, best_contact = 0;
   for (int d = 0; d < 6; ++d) {
     Matrix r = down_rotation(d);
     for (int q = 0; q < 4; ++q, r = multiply(turn, r)) {
@@ -72,8 +78,11 @@ PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& bui
       const bool fits = !limited || (size.x <= build_volume[0] + 1e-6 && size.y <= build_volume[1] + 1e-6 &&
                                      size.z <= build_volume[2] + 1e-6);
       const bool same_area = std::abs(area[size_t(d)] - best.bed_area_mm2) <= 1e-9 * std::max(1.0, best.bed_area_mm2);
+      const bool same_contact = std::abs(contact[size_t(d)] - best_contact) <= 1e-9 * std::max(1.0, best_contact);
       const bool better = !have || (fits && !best.fits) ||
-                          (fits == best.fits && (same_area ? size.z < best_height - 1e-9 : area[size_t(d)] > best.bed_area_mm2));
+                          (fits == best.fits && (!same_area      ? area[size_t(d)] > best.bed_area_mm2
+                                                 : !same_contact ? contact[size_t(d)] > best_contact
+                                                                 : size.z < best_height - 1e-9));
       if (!better) continue;
       have = true;
       best.rotation = r;
@@ -82,6 +91,7 @@ PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& bui
       best.bed_area_mm2 = area[size_t(d)];
       best.fits = fits;
       best_height = size.z;
+      best_contact = contact[size_t(d)];
     }
   }
   best.mesh.triangles = part.triangles;  // a rotation keeps the orientation (det +1)

@@ -54,5 +54,19 @@ TEST(PrintOrientation, OnlyFacesOnTheExtremePlaneCount) {
   EXPECT_NEAR(p.bed_area_mm2, 400, 1e-9);
 }
 
+// No face is flat (a whole organic model, say): the pose whose first layer holds the most
+// wins over the lower one. A square pyramid, base 20 x 20 mm slightly dished (its centre
+// 0.05 mm up), apex 30 mm high: on its side it is only 20 mm tall, but it touches the bed
+// along one edge; on its base it has the whole base within the first layer.
+TEST(PrintOrientation, WithoutAFlatFaceTheFirstLayerContactDecides) {
+  RawMesh pyramid;
+  pyramid.vertices = {{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}, {0, 0, 0.05}, {0, 0, 30}};
+  pyramid.triangles = {{0, 4, 1}, {1, 4, 2}, {2, 4, 3}, {3, 4, 0},   // base, facing -z
+                       {0, 1, 5}, {1, 2, 5}, {2, 3, 5}, {3, 0, 5}};  // sides
+  const PrintPose p = orient_for_print(test::checked_solid(pyramid), {0, 0, 0});
+  EXPECT_EQ(p.bed_area_mm2, 0);  // nothing is exactly flat
+  EXPECT_EQ(p.down, 5) << "the base (-z) down";
+}
+
 }  // namespace
 }  // namespace interlock
