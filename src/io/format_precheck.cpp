@@ -5,6 +5,7 @@
 // loop inside a library reader. The bounds here are lower bounds on the bytes each record
 // needs, so a valid file always passes.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -380,6 +381,34 @@ int64_t count_nonfinite_text_vertices(const std::string& text, MeshFormat format
 
 }  // namespace
 
+/// OBJ face lines: every corner ("v", "v/vt", "v//vn", "v/vt/vn") starts with a vertex
+/// index. OpenMesh's reader asserts (and aborts the process) on a corner like "/2" that
+/// has none, so such a face is named here first. Tokens after '#' are a comment.
+Status precheck_obj_faces(const std::string& text, const std::string& name) {
+  size_t line = 0;
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t eol = std::min(text.find('\n', pos), text.size());
+    ++line;
+    size_t p = text.find_first_not_of(" \t\r", pos);
+    if (p < eol && text[p] == 'f' && p + 1 < eol && (text[p + 1] == ' ' || text[p + 1] == '\t')) {
+      for (p += 1;;) {
+        p = text.find_first_not_of(" \t\r", p);
+        if (p >= eol || text[p] == '#') break;
+        size_t q = p;
+        while (q < eol && text[q] != ' ' && text[q] != '\t' && text[q] != '\r') ++q;
+        const std::string corner = text.substr(p, q - p);
+        const size_t digit = (corner[0] == '-' || corner[0] == '+') ? 1 : 0;
+        if (digit >= corner.size() || !std::isdigit(static_cast<unsigned char>(corner[digit])))
+          return invalid(name, "malformed OBJ: line " + std::to_string(line) + ": face corner '" + corner.substr(0, 32) +
+                                   "' has no vertex index");
+        p = q;
+      }
+    }
+    pos = eol + 1;
+  }
+  return Ok{};
+}
+
 Status precheck_file(const std::string& path, const std::string& display_name, MeshFormat format,
                      std::uintmax_t size) {
   switch (format) {
@@ -399,8 +428,11 @@ Status precheck_file(const std::string& path, const std::string& display_name, M
       break;
     }
     case MeshFormat::Ply: return precheck_ply(path, display_name, size);
-    case MeshFormat::Obj:
+    case MeshFormat::Obj: {
+      Status st = precheck_obj_faces(read_all(path), display_name);
+      if (!st) return st;
       break;
+    }
     case MeshFormat::Gltf:
     case MeshFormat::Glb: return Ok{};
   }

@@ -367,6 +367,22 @@ TEST(Readers, FuzzPlyTimeoutEndHeaderWithoutNewline) {
   EXPECT_EQ(error_of(d.file("t.ply")), "t.ply: malformed PLY: 'end_header' is not a line of its own");
 }
 
+// Found by fuzz_read_obj in CI (obj-crash-21145c63...; minimised: "f /2"): a face corner
+// with no vertex index made OpenMesh's OBJ reader assert (!vhandles.empty()) and abort.
+TEST(Readers, FuzzObjCrashFaceCornerWithoutVertexIndex) {
+  TempDir d;
+  test::write_text(d.file("c.obj"), "f /2");
+  EXPECT_EQ(error_of(d.file("c.obj")), "c.obj: malformed OBJ: line 1: face corner '/2' has no vertex index");
+  test::write_text(d.file("m.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\n# f /1\nf 1 2 /3 # x\n");
+  EXPECT_EQ(error_of(d.file("m.obj")), "m.obj: malformed OBJ: line 5: face corner '/3' has no vertex index");
+  // Corners with texture and normal indices, negative indices and a comment stay valid.
+  test::write_text(d.file("ok.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvn 0 0 1\n"
+                                     "f 1/1/1 3//1 2\nf 1 2 4 # side\nf -4 -1 -2\nf 2 3 4\n");
+  const MeshCheck ok = check_mesh_file(d.file("ok.obj"), {});
+  EXPECT_FALSE(ok.error) << ok.error->message;
+  EXPECT_EQ(ok.report.triangles, 4);
+}
+
 TEST(Readers, NonFiniteCoordinatesAreNamedInEveryFormat) {
   // The library readers' iostream parsing fails on nan/inf mid-record; the defect must
   // still come out by name, not as garbage indices.
