@@ -106,12 +106,10 @@ Status place_parts_for_print(PipelineResult& r, const PipelineOptions& options) 
 
 bool fits_build_volume_whole(const Vec3& size, const std::array<double, 3>& build_volume_mm) {
   if (!(build_volume_mm[0] > 0)) return false;
-  std::array<double, 3> e{size.x, size.y, size.z}, w = build_volume_mm;
-  std::sort(e.begin(), e.end());
-  std::sort(w.begin(), w.end());
-  for (int a = 0; a < 3; ++a)
-    if (e[size_t(a)] > w[size_t(a)]) return false;
-  return true;
+  MaterialBox box;
+  box.add(Vec3{0, 0, 0});
+  box.add(size);
+  return fits_build_volume(box, build_volume_mm, 0);  // sorted sides against sorted limits
 }
 
 Status make_whole_part(PipelineResult& r, const TriMesh& model, const PipelineOptions& options) {
