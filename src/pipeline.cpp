@@ -52,22 +52,29 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done);
 }
 
-Result<PipelineResult> run_pipeline(const PipelineOptions& options, const StageCallback& on_stage) {
+Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCallback& on_stage) {
+  // The part search runs on counted work (search_clock.h): its budgets, and so its
+  // results, are the same on every machine.
+  SearchClock clock;
+  PipelineOptions options = given;
+  if (!options.extraction.clock) options.extraction.clock = &clock;
+  SearchClock& search_clock = *options.extraction.clock;
   if (!options.auto_resolution || options.grid.voxel_size_mm > 0) return run_pipeline_once(options, on_stage);
   // Finer and finer grids when no layout is found: a thin model has too few internal
   // voxels at the default resolution for any count, a large one needs more, smaller voxels
-  // to give parts that fit. Each grid gets its share of the time limit.
+  // to give parts that fit. Each grid gets what the coarser ones left of the time limit.
   GridLog log;
   std::string why;
   const size_t grids = std::size(kAutoResolutionFactors);
-  Stopwatch watch;
+  const double started = search_clock.seconds();
   for (size_t g = 0; g < grids; ++g) {
     PipelineOptions o = options;
     o.grid.resolution = int(std::lround(options.grid.resolution * kAutoResolutionFactors[g]));
-    // Each grid gets an equal share of the time left: a grid that ends early (too few
-    // internal voxels for any count, say) hands its time on to the finer ones.
-    const double left = options.extraction.time_limit_s - watch.seconds();
-    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s) / double(grids - g);
+    // Each grid gets what the coarser ones left, each count a quarter of the whole limit: a
+    // grid that ends early (too few internal voxels for any count, say) hands its time on.
+    const double left = options.extraction.time_limit_s - (search_clock.seconds() - started);
+    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s);
+    o.count_budget_s = options.extraction.time_limit_s / kAutoPartsShare;
     auto r = run_pipeline_once(o, on_stage, &log);
     if (r) return r;  // its counts_tried has the coarser grids' counts first
     // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
@@ -233,12 +240,14 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
     // 7'. Without --parts: the smallest count (from the build volume's lower bound up) for
     //     which every part fits; each count gets a share of the time limit, all of them
     //     together the time limit.
-    Stopwatch search;
+    const double started = options.extraction.clock->seconds();
+    const auto spent = [&] { return options.extraction.clock->seconds() - started; };
     for (;;) {
       PipelineOptions try_n = attempt;
-      const double left = options.extraction.time_limit_s - search.seconds();
+      const double left = options.extraction.time_limit_s - spent();
       if (options.auto_parts)
-        try_n.extraction.time_limit_s = std::min(options.extraction.time_limit_s / kAutoPartsShare, left);
+        try_n.extraction.time_limit_s =
+            std::min(options.count_budget_s > 0 ? options.count_budget_s : options.extraction.time_limit_s / kAutoPartsShare, left);
       Status st = make_parts(r, try_n, done);
       if (options.auto_parts)
         r.counts_tried.push_back({attempt.extraction.parts, options.grid.resolution, st ? "ok" : st.error().message});
@@ -247,7 +256,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
       const bool more = options.auto_parts && st.error().code == ErrorCode::NoSolution &&
                         attempt.extraction.parts < options.max_auto_parts &&
                         int64_t(attempt.extraction.parts + 1) * 2 <= domain &&
-                        options.extraction.time_limit_s - search.seconds() > 0.05;
+                        options.extraction.time_limit_s - spent() > 0.05;
       if (!more && log) log->tried.insert(log->tried.end(), r.counts_tried.begin(), r.counts_tried.end());
       if (!more)
         return options.auto_parts ? make_error(st.error().code, st.error().message + " (automatic part count: tried " +
@@ -356,6 +365,8 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // 8. the boundary voxels attached to them (Algorithm 1). When some cannot be placed, the
   //    parts are made again with another seed (the paper's remedy), a few times.
   ExtractOptions extract = options.extraction;
+  SearchClock own_clock;  // a caller outside run_pipeline may give none
+  if (!extract.clock) extract.clock = &own_clock;
   AttachOptions attach;
   attach.build_volume = full_build_volume(options.build_volume_mm, r.grid.voxel_size);
   attach.build_volume_mm = options.build_volume_mm;
@@ -390,7 +401,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // cells) cannot extract: it is skipped, and every round gets an equal share of the time
   // the earlier ones left.
   const int64_t domain = limited ? std::count(reach_domain.begin(), reach_domain.end(), uint8_t(1)) : 0;
-  Stopwatch rounds_watch;
+  const double rounds_started = extract.clock->seconds();
   for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
     const int margin = round < 0 ? 0 : kBoundaryMarginVoxels - round;
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
@@ -400,7 +411,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     }
     extract.build_volume = volume.value();
     extract.reach = round < 0 ? &reach : nullptr;
-    const double left = options.extraction.time_limit_s - rounds_watch.seconds();
+    const double left = options.extraction.time_limit_s - (extract.clock->seconds() - rounds_started);
     extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / (rounds - round);
     const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
     if (limited && round >= 0 && round + 1 < rounds && double(domain) > box_cells * extract.parts) continue;

@@ -30,6 +30,7 @@
 #include "interlock/material_boxes.h"
 #include "interlock/parts.h"
 #include "interlock/result.h"
+#include "interlock/search_clock.h"
 
 namespace interlock {
 
@@ -45,7 +46,8 @@ struct ExtractOptions {
   std::array<double, 3> build_volume_reach{0, 0, 0};
   uint64_t seed = 1;
   int max_restarts = 5000;                    ///< whole restarts before giving up
-  double time_limit_s = 20;                   ///< wall-clock budget
+  double time_limit_s = 20;                   ///< budget in search seconds (search_clock.h)
+  SearchClock* clock = nullptr;               ///< where the work is counted (own clock if null)
   double beta = 3;                            ///< growth sharpness (P12: 1..6)
   double size_tolerance = 0.15;               ///< a piece may exceed its target by this fraction;
                                               ///< balancing aims at mean * (1 ± this)
@@ -55,7 +57,7 @@ struct ExtractResult {
   PartLayout layout;
   int restarts = 0;
   int64_t excluded_cells = 0;  ///< internal cells outside the largest connected component (left unassigned)
-  double seconds = 0;
+  double seconds = 0;          ///< wall clock (reported only)
   int balance_moves = 0;       ///< voxels moved between parts after the search to even sizes
   double size_ratio = 0;       ///< largest / smallest part, after balancing
 };

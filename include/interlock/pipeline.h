@@ -55,8 +55,10 @@ struct PipelineOptions {
   int max_auto_parts = 30;
   /// No --resolution / --voxel-size: when no layout is found at the resolution (no count
   /// with auto_parts), the run is made again on finer grids (kAutoResolutionFactors), each
-  /// with an equal share of the time limit left.
+  /// with what the coarser grids left of the time limit.
   bool auto_resolution = false;
+  /// With auto_parts: the budget of one count (search seconds); 0 = time limit / kAutoPartsShare.
+  double count_budget_s = 0;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
@@ -176,8 +178,10 @@ constexpr double kMaxModelMm = 1e5;
 constexpr double kSmallModelMm = 10;
 /// The automatic part count's first guess (a lower bound from the boxes' volumes).
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options);
-/// Each count the automatic part count tries gets time_limit / this, and all counts at one
-/// resolution together at most time_limit (divided among the resolutions tried).
+/// Each count the automatic part count tries gets the whole --time-limit / this, and all
+/// counts on all grids together at most the time limit: a coarse grid (fewer seams, less
+/// CSG) is searched first and may use it all; a grid that finds no count early hands the
+/// rest to the finer ones.
 constexpr double kAutoPartsShare = 4;
 /// The automatic grid: the resolution given (12 by default) times these.
 constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};

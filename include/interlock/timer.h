@@ -1,4 +1,5 @@
-// timer.h — wall-clock stopwatch for stage timings (reports only; never decides anything).
+// timer.h — wall-clock stopwatch for stage timings (reports only: the part search decides by
+// counted work, search_clock.h, and uses this only for its safety cap).
 #pragma once
 
 #include <chrono>

@@ -174,7 +174,8 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
   std::snprintf(took, sizeof took, "%.1f", watch.seconds());
   return make_error(ErrorCode::NoSolution,
                     "no interlocking layout of " + std::to_string(options.parts) + " parts found in " + took +
-                        " s; try fewer parts (--parts), a finer grid " +
+                        " s" + (ex.wall_capped() ? " (stopped by the wall clock: this machine is far slower than the search's budget assumes)" : "") +
+                        "; try fewer parts (--parts), a finer grid " +
                         "(--resolution), a larger --group-size, or another --seed");
 }
 

@@ -10,6 +10,7 @@
 
 #include "interlock/extract_parts.h"
 #include "interlock/random.h"
+#include "interlock/search_clock.h"
 #include "interlock/timer.h"
 
 namespace interlock::detail {
@@ -63,7 +64,8 @@ struct SearchKnobs {
 class Extractor {
  public:
   Extractor(const std::array<int, 3>& dims, const std::vector<uint8_t>& domain, const ExtractOptions& o)
-      : dims_(dims), domain_(domain), o_(o), rng_(o.seed ^ 0x6578747261637400ull) {
+      : dims_(dims), domain_(domain), o_(o), rng_(o.seed ^ 0x6578747261637400ull),
+        clock_(o.clock ? o.clock : &own_clock_), start_(clock_->seconds()) {
     cells_ = int64_t(dims[0]) * dims[1] * dims[2];
     stamp_.assign(size_t(cells_), 0);
     const bool reach = o.reach && o.reach->size() == size_t(cells_) && o.build_volume_reach[0] > 0;
@@ -87,7 +89,9 @@ class Extractor {
 
   SearchKnobs knobs;
 
-  bool timed_out() const { return watch_.seconds() > o_.time_limit_s; }
+  /// Out of budget: the counted work (deterministic), or the wall clock's safety net.
+  bool timed_out() const { return clock_->seconds() - start_ > o_.time_limit_s || wall_capped(); }
+  bool wall_capped() const { return watch_.seconds() > kSearchWallCapFactor * o_.time_limit_s + 1; }
 
  private:
   CellIndex step(CellIndex c, int d) const {
@@ -156,8 +160,14 @@ class Extractor {
   /// Cells reached from `start` through face neighbours that satisfy `inside`.
   template <class Inside>
   int64_t reach(CellIndex start, Inside&& inside) {
+    struct Count {
+      SearchClock* clock;
+      const std::vector<CellIndex>* queue;
+      ~Count() { clock->add(int64_t(queue->size())); }
+    };
     const uint32_t s = next_stamp();
     std::vector<CellIndex> queue{start};
+    const Count count{clock_, &queue};
     stamp_[size_t(start)] = s;
     for (size_t h = 0; h < queue.size(); ++h)
       for (int d = 0; d < 6; ++d) {
@@ -237,6 +247,9 @@ class Extractor {
   std::vector<int32_t> slot_;
   std::vector<int8_t> owner_;
   std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights  // neighbours_joined(): which search reached a cell  // expand(): frontier slot of a cell, -1 when none
+  SearchClock own_clock_;
+  SearchClock* clock_;
+  double start_ = 0;
   Stopwatch watch_;
 };
 

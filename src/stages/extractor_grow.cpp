@@ -44,6 +44,7 @@ int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>
   // cells that are not removed. Checked inside the 3x3x3 block around the cell only.
   CellIndex targets[6];
   const int count = remaining_neighbours(c, removed, targets);
+  clock_->add(4);
   if (count <= 1) return 1;
   // Constant-time first: are the neighbours joined inside the 3x3x3 block?
   {
@@ -99,6 +100,12 @@ bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& remov
   };
   int groups = k;
   owner_.resize(size_t(cells_));
+  int64_t visited = 0;
+  struct Count {
+    SearchClock* clock;
+    const int64_t* n;
+    ~Count() { clock->add(*n); }
+  } count{clock_, &visited};
   const uint32_t st = next_stamp();
   std::vector<CellIndex> queue[6];
   size_t head[6] = {};
@@ -121,6 +128,7 @@ bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& remov
         continue;
       }
       const CellIndex x = queue[i][head[i]++];
+      ++visited;
       for (int d = 0; d < 6; ++d) {
         const CellIndex q = step(x, d);
         if (!in_r(q) || removed[size_t(q)] || q == c) continue;
@@ -175,6 +183,11 @@ std::vector<CellIndex> Extractor::path_to(const std::vector<CellIndex>& sources,
     parent_[size_t(c)] = -1;
     queue.push_back(c);
   }
+  struct Count {
+    SearchClock* clock;
+    const std::vector<CellIndex>* queue;
+    ~Count() { clock->add(int64_t(queue->size())); }
+  } count{clock_, &queue};
   for (size_t h = 0; h < queue.size(); ++h) {
     const CellIndex c = queue[h];
     if (c == goal) {
@@ -327,6 +340,7 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
     return fits(b);
   };
   auto refresh = [&](Entry& en) {
+    clock_->add(1);
     en.dirty = false;
     en.fresh.clear();
     set_w(en, 0);
@@ -384,6 +398,7 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
         continue;
       }
       const std::vector<CellIndex> add = en.fresh;
+      clock_->add(int64_t(add.size()));
       for (CellIndex c : add) {
         piece.push_back(c);
         piece_box.add(box_[size_t(c)]);
@@ -437,8 +452,12 @@ bool Extractor::local_test(const std::vector<Piece>& pieces, const std::vector<C
     }
   };
   for (CellIndex c : piece) visit(c);
-  for (int l = first; l < j; ++l)
+  int64_t visited = int64_t(piece.size());
+  for (int l = first; l < j; ++l) {
     for (CellIndex c : pieces[size_t(l - 1)].cells) visit(c);
+    visited += int64_t(pieces[size_t(l - 1)].cells.size());
+  }
+  clock_->add(visited);
   // Every direction, the exit d included: along d the previous piece still blocks.
   for (int dir = 0; dir < 6; ++dir) {
     std::vector<uint8_t> seen(size_t(nodes), 0);

@@ -9,6 +9,7 @@
 namespace interlock::detail {
 
 double Extractor::score(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece) {
+  clock_->add(int64_t(piece.size()));
   // Surface of R \ P minus surface of R: faces P now exposes in the remainder, minus the
   // faces of P that were on R's surface already.
   double delta = 0;

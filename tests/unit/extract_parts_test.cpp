@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 
 #include "interlock/extract_parts.h"
 #include "interlock/verify_interlocking.h"
@@ -123,6 +125,50 @@ TEST(ExtractParts, BudgetExhaustedIsAnHonestError) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().code, ErrorCode::NoSolution);
   EXPECT_NE(r.error().message.find("--group-size"), std::string::npos);
+}
+
+// The budget is counted work, not the wall clock: a search stopped by it stops at the same
+// point, and a search that succeeds makes the same parts, however loaded the machine is.
+// Both runs here are made once alone and once with every core spinning; a wall-clock
+// budget stops them at a different number of steps.
+TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
+  auto run = [](bool loaded, const std::array<int, 3>& dims, const ExtractOptions& given, SearchClock& clock) {
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> busy;
+    if (loaded)
+      for (unsigned t = 0; t < std::max(2u, std::thread::hardware_concurrency()); ++t)
+        busy.emplace_back([&] {
+          volatile uint64_t x = 0;
+          while (!stop.load(std::memory_order_relaxed)) x = x + 1;
+        });
+    ExtractOptions o = given;
+    o.clock = &clock;
+    auto r = extract_parts(dims, box_domain(dims), o);
+    stop = true;
+    for (std::thread& t : busy) t.join();
+    return r;
+  };
+  // Stopped by the budget: 40 parts of at most 2x2x2 voxels cannot fill 512 voxels.
+  ExtractOptions o;
+  o.parts = 40;
+  o.build_volume = {2, 2, 2};
+  o.time_limit_s = 0.05;
+  SearchClock alone, loaded;
+  auto a = run(false, {8, 8, 8}, o, alone), b = run(true, {8, 8, 8}, o, loaded);
+  ASSERT_FALSE(a);
+  ASSERT_FALSE(b);
+  EXPECT_GE(alone.seconds(), o.time_limit_s);  // it ran to its budget
+  EXPECT_EQ(alone.units(), loaded.units());
+  // Found: the same parts.
+  o = ExtractOptions{};
+  o.parts = 8;
+  o.seed = 3;
+  SearchClock alone2, loaded2;
+  auto c = run(false, {6, 6, 6}, o, alone2), d = run(true, {6, 6, 6}, o, loaded2);
+  ASSERT_TRUE(c && d);
+  EXPECT_EQ(c.value().layout.labels, d.value().layout.labels);
+  EXPECT_EQ(alone2.units(), loaded2.units());
+  EXPECT_GT(alone2.units(), 0);
 }
 
 }  // namespace

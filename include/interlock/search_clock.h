@@ -1,0 +1,32 @@
+// search_clock.h — the part search's clock: counted work, not the wall clock, so that every
+// decision it takes (when an attempt gives up, what a part count or a grid gets) repeats
+// exactly on any machine and under any load: same input and seed, same parts.
+#pragma once
+
+#include <cstdint>
+
+namespace interlock {
+
+/// Work units (cells visited by the extraction's growth, paths and tests) per "search
+/// second": measured on the reference machine (2-core Xeon VM, Release build; Max Planck at
+/// resolutions 12 and 18, Bunny at 12 x 12 x 9), so that --time-limit reads about as seconds
+/// there. A faster machine finishes the same budget sooner, a slower one later.
+constexpr double kSearchUnitsPerSecond = 1.0e7;
+
+/// The search also stops when the wall clock passes this multiple of its budget (plus a
+/// second): a safety net on a machine far slower than the reference (then, and only then,
+/// the result may depend on the machine).
+constexpr double kSearchWallCapFactor = 4;
+
+class SearchClock {
+ public:
+  void add(int64_t units) { units_ += units; }
+  int64_t units() const { return units_; }
+  /// The work so far, in search seconds.
+  double seconds() const { return double(units_) / kSearchUnitsPerSecond; }
+
+ private:
+  int64_t units_ = 0;
+};
+
+}  // namespace interlock
