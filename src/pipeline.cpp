@@ -62,7 +62,7 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
   if (!options.auto_resolution || options.grid.voxel_size_mm > 0) return run_pipeline_once(options, on_stage);
   // Finer and finer grids when no layout is found: a thin model has too few internal
   // voxels at the default resolution for any count, a large one needs more, smaller voxels
-  // to give parts that fit. Each grid gets what the coarser ones left of the time limit.
+  // to give parts that fit. Each grid gets its share of the time limit.
   GridLog log;
   std::string why;
   const size_t grids = std::size(kAutoResolutionFactors);
@@ -70,11 +70,10 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
   for (size_t g = 0; g < grids; ++g) {
     PipelineOptions o = options;
     o.grid.resolution = int(std::lround(options.grid.resolution * kAutoResolutionFactors[g]));
-    // Each grid gets what the coarser ones left, each count a quarter of the whole limit: a
-    // grid that ends early (too few internal voxels for any count, say) hands its time on.
+    // Each grid gets an equal share of the time left: a grid that ends early (too few
+    // internal voxels for any count, say) hands its time on to the finer ones.
     const double left = options.extraction.time_limit_s - (search_clock.seconds() - started);
-    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s);
-    o.count_budget_s = options.extraction.time_limit_s / kAutoPartsShare;
+    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s) / double(grids - g);
     auto r = run_pipeline_once(o, on_stage, &log);
     if (r) return r;  // its counts_tried has the coarser grids' counts first
     // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
@@ -246,8 +245,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
       PipelineOptions try_n = attempt;
       const double left = options.extraction.time_limit_s - spent();
       if (options.auto_parts)
-        try_n.extraction.time_limit_s =
-            std::min(options.count_budget_s > 0 ? options.count_budget_s : options.extraction.time_limit_s / kAutoPartsShare, left);
+        try_n.extraction.time_limit_s = std::min(options.extraction.time_limit_s / kAutoPartsShare, left);
       Status st = make_parts(r, try_n, done);
       if (options.auto_parts)
         r.counts_tried.push_back({attempt.extraction.parts, options.grid.resolution, st ? "ok" : st.error().message});

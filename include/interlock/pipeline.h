@@ -55,10 +55,8 @@ struct PipelineOptions {
   int max_auto_parts = 30;
   /// No --resolution / --voxel-size: when no layout is found at the resolution (no count
   /// with auto_parts), the run is made again on finer grids (kAutoResolutionFactors), each
-  /// with what the coarser grids left of the time limit.
+  /// with an equal share of the time limit left.
   bool auto_resolution = false;
-  /// With auto_parts: the budget of one count (search seconds); 0 = time limit / kAutoPartsShare.
-  double count_budget_s = 0;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
@@ -178,11 +176,15 @@ constexpr double kMaxModelMm = 1e5;
 constexpr double kSmallModelMm = 10;
 /// The automatic part count's first guess (a lower bound from the boxes' volumes).
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options);
-/// Each count the automatic part count tries gets the whole --time-limit / this, and all
-/// counts on all grids together at most the time limit: a coarse grid (fewer seams, less
-/// CSG) is searched first and may use it all; a grid that finds no count early hands the
-/// rest to the finer ones.
+/// Each count the automatic part count tries gets time_limit / this, and all counts at one
+/// resolution together at most time_limit (divided among the resolutions tried).
 constexpr double kAutoPartsShare = 4;
+/// The command line's --time-limit (search seconds, search_clock.h). Max Planck at its own
+/// 340 mm in the default 180 mm printer needs 2.5 for its 7 parts at resolution 12, after
+/// 4, 5 and 6 have had theirs; the torus at 200 mm gets its 3 parts only at resolution 24.
+/// With 20 (a twelfth per count) the first failed; a quarter per count on the first grid
+/// would starve the finer grids and the second.
+constexpr double kDefaultTimeLimitS = 60;
 /// The automatic grid: the resolution given (12 by default) times these.
 constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
 /// Times the parts are made again when their CSG results fail the checks.

@@ -8,7 +8,7 @@
 namespace interlock {
 
 /// Work units (cells visited by the extraction's growth, paths and tests) per "search
-/// second": measured on the reference machine (2-core Xeon VM, Release build; Max Planck at
+/// second": measured on the 2-core development machine (Release build; Max Planck at
 /// resolutions 12 and 18, Bunny at 12 x 12 x 9), so that --time-limit reads about as seconds
 /// there. A faster machine finishes the same budget sooner, a slower one later.
 constexpr double kSearchUnitsPerSecond = 1.0e7;

@@ -72,8 +72,8 @@ OPTIONS
         smaller parts and more cutting seams. Without --resolution and --voxel-size, a
         model for which no layout is found at 12 (no part count, with the automatic
         count) is tried again at 18 and 24 (a thin model has too few internal voxels at
-        12), each grid with what the coarser ones left of --time-limit (a coarse grid
-        is searched first and may use it all; one that ends early hands its time on).
+        12), each grid with an equal share of what is left of --time-limit (a grid
+        that ends early hands its time on).
 
     --voxel-size MM
         Use this voxel edge length in mm instead of --resolution.
@@ -155,9 +155,9 @@ OPTIONS
         Number of parts. 2 to 1000. Default: automatic: the smallest count for which every
         part fits the build volume, tried from a lower bound (the volume of the model's box
         over the printer's, at least 2) upwards to 30 (or two internal voxels per part),
-        each count with a quarter of --time-limit and all counts on all grids within it,
-        then on finer grids (see --resolution); the report lists the counts and grids
-        tried.
+        each count with a quarter of its grid's share of --time-limit and all of them
+        within it, then on finer grids (see --resolution); the report lists the counts
+        and grids tried.
         A model that fits the build volume as it is stays whole: one part, the checked
         model itself (no voxels, no CSG; assembly.json says "whole_model"). Without a
         build volume (--printer none): 6. The parts are made from the internal voxels
@@ -200,10 +200,11 @@ OPTIONS
 
     --time-limit S
         The part search's budget before it gives up (exit status 3). With the automatic
-        part count this bounds all counts and grids tried together. Default: 20.
+        part count this bounds all counts and grids tried together. Default: 60.
         The budget is counted work (cells visited by the search), not the wall clock, so
         that the same input, options and seed give the same parts on any machine and under
-        any load; one second of it takes about a second on a 2-core desktop of 2024. The
+        any load; one second of it took about a second of wall clock on the 2-core machine
+        it was measured on. The
         search also stops at 4 S + 1 seconds of wall clock (a far slower machine; then
         the message says so).
 

@@ -48,6 +48,7 @@ struct Parser {
     app.add_option("--build-volume", build_volume);
     app.add_option("--printer", printer);
     app.add_option("--margin", margin);
+    p.extraction.time_limit_s = kDefaultTimeLimitS;
     app.add_option("--time-limit", p.extraction.time_limit_s);
     app.add_flag("--no-seams", no_seams);
     app.add_option("--clearance", p.solids.clearance_mm);
