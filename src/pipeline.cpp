@@ -442,6 +442,10 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
         report.weak += more.weak;
         report.forced += more.forced;
         report.passes += more.passes;
+        report.rejected.weak_connection += more.rejected.weak_connection;
+        report.rejected.build_volume += more.rejected.build_volume;
+        report.rejected.blocks_earlier += more.rejected.blocks_earlier;
+        report.rejected.blocked_ahead += more.rejected.blocked_ahead;
         report.unattached = more.unattached;
       }
       ++made;

@@ -68,6 +68,7 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
            {{"tries", r.attach_tries},
             {"passes", r.attach.passes},
             {"attached", r.attach.attached},
+            {"room_made", r.attach.room_made},
             {"unattached", r.attach.unattached.size()},
             {"rejected",
              {{"weak_connection", rej.weak_connection},

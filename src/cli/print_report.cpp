@@ -105,6 +105,7 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
     out << "parts        " << layout.part_count << " interlocking parts (" << (r.verification.ok ? "verified" : "NOT verified")
         << "), largest/smallest " << fixed(size_ratio(layout)) << "; " << r.attach.attached
         << " boundary voxels attached in " << r.attach.passes << " passes"
+        << (r.attach.room_made > 0 ? " (" + std::to_string(r.attach.room_made) + " where a neighbouring part made room)" : std::string())
         << (r.attach_tries > 1 ? " (parts made " + std::to_string(r.attach_tries) + " times)" : std::string()) << "\n";
     out << "seams        saliency score " << fixed(r.seams.score_before) << " -> " << fixed(r.seams.score_after) << " ("
         << r.seams.moves << " voxels moved)\n";
