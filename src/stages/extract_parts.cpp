@@ -171,7 +171,9 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
     return out;
   }
   char took[32];
-  std::snprintf(took, sizeof took, "%.1f", watch.seconds());
+  // The counted seconds, not the wall clock's: the message lands in assembly.json's
+  // part-count log, which --reproducible keeps byte-identical.
+  std::snprintf(took, sizeof took, "%.1f", ex.spent());
   return make_error(ErrorCode::NoSolution,
                     "no interlocking layout of " + std::to_string(options.parts) + " parts found in " + took +
                         " s" + (ex.wall_capped() ? " (stopped by the wall clock: this machine is far slower than the search's budget assumes)" : "") +

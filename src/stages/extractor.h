@@ -92,6 +92,8 @@ class Extractor {
   /// Out of budget: the counted work (deterministic), or the wall clock's safety net.
   bool timed_out() const { return clock_->seconds() - start_ > o_.time_limit_s || wall_capped(); }
   bool wall_capped() const { return watch_.seconds() > kSearchWallCapFactor * o_.time_limit_s + 1; }
+  /// The counted work spent so far, in search seconds (what messages report: it repeats).
+  double spent() const { return clock_->seconds() - start_; }
 
  private:
   CellIndex step(CellIndex c, int d) const {

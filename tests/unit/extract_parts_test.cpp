@@ -159,6 +159,7 @@ TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
   ASSERT_FALSE(b);
   EXPECT_GE(alone.seconds(), o.time_limit_s);  // it ran to its budget
   EXPECT_EQ(alone.units(), loaded.units());
+  EXPECT_EQ(a.error().message, b.error().message);  // it is written to assembly.json
   // Found: the same parts.
   o = ExtractOptions{};
   o.parts = 8;
