@@ -162,14 +162,8 @@ class Extractor {
   /// Cells reached from `start` through face neighbours that satisfy `inside`.
   template <class Inside>
   int64_t reach(CellIndex start, Inside&& inside) {
-    struct Count {
-      SearchClock* clock;
-      const std::vector<CellIndex>* queue;
-      ~Count() { clock->add(int64_t(queue->size())); }
-    };
     const uint32_t s = next_stamp();
     std::vector<CellIndex> queue{start};
-    const Count count{clock_, &queue};
     stamp_[size_t(start)] = s;
     for (size_t h = 0; h < queue.size(); ++h)
       for (int d = 0; d < 6; ++d) {
@@ -179,6 +173,7 @@ class Extractor {
           queue.push_back(q);
         }
       }
+    clock_->add(int64_t(queue.size()));
     return int64_t(queue.size());
   }
 

@@ -100,12 +100,7 @@ bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& remov
   };
   int groups = k;
   owner_.resize(size_t(cells_));
-  int64_t visited = 0;
-  struct Count {
-    SearchClock* clock;
-    const int64_t* n;
-    ~Count() { clock->add(*n); }
-  } count{clock_, &visited};
+  int64_t visited = 0;  // counted on the search clock at either exit
   const uint32_t st = next_stamp();
   std::vector<CellIndex> queue[6];
   size_t head[6] = {};
@@ -124,7 +119,10 @@ bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& remov
         // Region i is exhausted: if its group has no other live region, it is closed.
         bool live = false;
         for (int j = 0; j < k && !live; ++j) live = j != i && find(j) == find(i) && head[j] < queue[j].size();
-        if (!live) return false;
+        if (!live) {
+          clock_->add(visited);
+          return false;
+        }
         continue;
       }
       const CellIndex x = queue[i][head[i]++];
@@ -146,6 +144,7 @@ bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& remov
       }
     }
   }
+  clock_->add(visited);
   return true;
 }
 
@@ -183,17 +182,13 @@ std::vector<CellIndex> Extractor::path_to(const std::vector<CellIndex>& sources,
     parent_[size_t(c)] = -1;
     queue.push_back(c);
   }
-  struct Count {
-    SearchClock* clock;
-    const std::vector<CellIndex>* queue;
-    ~Count() { clock->add(int64_t(queue->size())); }
-  } count{clock_, &queue};
   for (size_t h = 0; h < queue.size(); ++h) {
     const CellIndex c = queue[h];
     if (c == goal) {
       std::vector<CellIndex> path;
       for (CellIndex q = c; q >= 0 && parent_[size_t(q)] >= 0; q = parent_[size_t(q)]) path.push_back(q);
       if (std::find(sources.begin(), sources.end(), c) == sources.end() && path.empty()) path.push_back(c);
+      clock_->add(int64_t(queue.size()));
       return path;
     }
     for (int d = 0; d < 6; ++d) {
@@ -204,6 +199,7 @@ std::vector<CellIndex> Extractor::path_to(const std::vector<CellIndex>& sources,
       queue.push_back(q);
     }
   }
+  clock_->add(int64_t(queue.size()));
   return {};
 }
 
