@@ -111,6 +111,8 @@ class Extractor {
   /// Voxels by which the remainder minus the piece overshoots the build volume (sorted
   /// extents against sorted limits, summed); 0 without a build volume.
   double box_excess(const std::vector<uint8_t>& in_piece) const;
+  /// Voxels by which a box overshoots the build volume (sorted extents against sorted limits).
+  double excess_of(const MaterialBox& b) const;
   /// Whether c lies on a face of the remainder's box (as of the last accessibility()).
   bool on_box_face(CellIndex c) const;
   /// A remainder cell (not in the piece) right next to the piece along e, or -1: the
@@ -188,6 +190,10 @@ class Extractor {
   /// Marks `cells` in `in_set` if the remainder minus `in_set` stays connected (it must be
   /// connected before); otherwise leaves `in_set` unchanged and returns false.
   bool removal_keeps_remainder_connected(const std::vector<CellIndex>& cells, std::vector<uint8_t>& in_set);
+  /// The remainder minus the piece falls apart: every region but the largest joins the
+  /// piece (closed under rays along d) until one region remains. False when none remains,
+  /// the piece grows past max_size, or it does not settle in a few rounds.
+  bool absorb_cut_off(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_piece, int d, int64_t max_size);
   /// Whether the remainder minus `in_set` is non-empty and face-connected.
   bool remainder_connected(const std::vector<uint8_t>& in_set);
 
@@ -218,7 +224,8 @@ class Extractor {
 
   /// Ranking score of a finished candidate: how much the remainder's surface grows when the
   /// piece leaves it (a compact remainder keeps room to block the later pieces), plus noise.
-  double score(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece);
+  /// `excess`: how far the remainder minus the piece is from fitting the parts left.
+  double score(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece, double excess);
 
   // --- the key (P12 K1..K6) ----------------------------------------------------------------
   void key_candidates(int64_t target, std::vector<Candidate>& out);

@@ -172,6 +172,46 @@ bool Extractor::remainder_connected(const std::vector<uint8_t>& in_set) {
   return start >= 0 && reach(start, [&](CellIndex q) { return in_r(q) && !in_set[size_t(q)]; }) == total;
 }
 
+bool Extractor::absorb_cut_off(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_piece, int d, int64_t max_size) {
+  for (int round = 0; round < 4; ++round) {
+    // The regions of the remainder minus the piece; the largest stays the remainder.
+    std::vector<CellIndex> first;  // one cell per region
+    std::vector<int64_t> size;
+    const uint32_t s0 = stamp_value_ + 1;
+    for (int64_t c = 0; c < cells_; ++c) {
+      if (!in_r(CellIndex(c)) || in_piece[size_t(c)] || (stamp_[size_t(c)] >= s0 && stamp_[size_t(c)] <= stamp_value_)) continue;
+      first.push_back(CellIndex(c));
+      size.push_back(reach(CellIndex(c), [&](CellIndex q) { return in_r(q) && !in_piece[size_t(q)]; }));
+    }
+    if (first.size() <= 1) return !first.empty();
+    const size_t keep = size_t(std::max_element(size.begin(), size.end()) - size.begin());
+    std::vector<CellIndex> grown;
+    for (size_t k = 0; k < first.size(); ++k) {
+      if (k == keep) continue;
+      const uint32_t s = next_stamp();
+      std::vector<CellIndex> queue{first[k]};
+      stamp_[size_t(first[k])] = s;
+      for (size_t h = 0; h < queue.size(); ++h)
+        for (int e = 0; e < 6; ++e) {
+          const CellIndex q = step(queue[h], e);
+          if (in_r(q) && !in_piece[size_t(q)] && stamp_[size_t(q)] != s) {
+            stamp_[size_t(q)] = s;
+            queue.push_back(q);
+          }
+        }
+      clock_->add(int64_t(queue.size()));
+      for (CellIndex q : queue) {
+        in_piece[size_t(q)] = 1;
+        grown.push_back(q);
+      }
+    }
+    close_under_rays(grown, in_piece, d);
+    piece.insert(piece.end(), grown.begin(), grown.end());
+    if (int64_t(piece.size()) > max_size) return false;
+  }
+  return false;
+}
+
 std::vector<CellIndex> Extractor::path_to(const std::vector<CellIndex>& sources, CellIndex goal,
                                  const std::vector<uint8_t>& blocked) {
   const uint32_t s = next_stamp();
@@ -287,6 +327,7 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
     std::vector<CellIndex> fresh;
     double w = 0;
     bool dirty = true;
+    bool cuts = false;  // its set cut the remainder when last drawn
   };
   std::vector<Entry> front;
   std::vector<int32_t> dirty, retry;  // retry: rejected for reasons the growth can undo
@@ -368,6 +409,31 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
     const double face = has_limit_ && on_box_face(en.u) ? 1 + knobs.box_face_bonus : 1;
     set_w(en, face * std::pow(sum + 1e-6, -o_.beta));
   };
+  // Adds cells to the piece (in_piece is set by the caller or here) and updates the frontier.
+  auto add_cells = [&](std::vector<CellIndex> add) {
+    clock_->add(int64_t(add.size()));
+    for (CellIndex c : add) {
+      in_piece[size_t(c)] = 1;
+      piece.push_back(c);
+      piece_box.add(box_[size_t(c)]);
+      const int32_t sl = slot_[size_t(c)];
+      if (sl >= 0) {
+        set_w(front[size_t(sl)], 0);
+        front[size_t(sl)].dirty = false;
+      }
+    }
+    for (CellIndex c : add) {
+      dirty_below(c);
+      for (int e = 0; e < 6; ++e) add_front(step(c, e));
+    }
+    for (int32_t sl : retry)
+      if (!front[size_t(sl)].dirty) {
+        front[size_t(sl)].dirty = true;
+        front[size_t(sl)].cuts = false;
+        dirty.push_back(sl);
+      }
+    retry.clear();
+  };
   while (int64_t(piece.size()) < target) {
     for (int32_t sl : dirty)
       if (front[size_t(sl)].dirty) refresh(front[size_t(sl)]);
@@ -390,37 +456,45 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
       }
       if (!removal_keeps_remainder_connected(en.fresh, in_piece)) {
         set_w(en, 0);
+        en.cuts = true;
         retry.push_back(slot_[size_t(en.u)]);
         continue;
       }
-      const std::vector<CellIndex> add = en.fresh;
-      clock_->add(int64_t(add.size()));
-      for (CellIndex c : add) {
-        piece.push_back(c);
-        piece_box.add(box_[size_t(c)]);
-        const int32_t sl = slot_[size_t(c)];
-        if (sl >= 0) {
-          set_w(front[size_t(sl)], 0);
-          front[size_t(sl)].dirty = false;
-        }
-      }
-      for (CellIndex c : add) {
-        dirty_below(c);
-        for (int e = 0; e < 6; ++e) add_front(step(c, e));
-      }
-      for (int32_t sl : retry)
-        if (!front[size_t(sl)].dirty) {
-          front[size_t(sl)].dirty = true;
-          dirty.push_back(sl);
-        }
-      retry.clear();
+      add_cells(en.fresh);
       added = true;
       if (on_growth) on_growth();
+    }
+    // Stuck: every set left cuts the remainder. Take one with what it cuts off.
+    if (!added) {
+      std::vector<int32_t> cutting;
+      for (int32_t sl : retry)
+        if (front[size_t(sl)].cuts && !front[size_t(sl)].fresh.empty()) cutting.push_back(sl);
+      std::sort(cutting.begin(), cutting.end());
+      cutting.erase(std::unique(cutting.begin(), cutting.end()), cutting.end());
+      for (size_t t = 0; t < cutting.size() && t < 4 && !added; ++t) {
+        std::vector<CellIndex> trial(piece);
+        std::vector<uint8_t> in_trial(in_piece);
+        for (CellIndex c : front[size_t(cutting[t])].fresh)
+          if (!in_trial[size_t(c)]) {
+            in_trial[size_t(c)] = 1;
+            trial.push_back(c);
+          }
+        clock_->add(cells_ / 8);
+        if (!absorb_cut_off(trial, in_trial, d, max_size)) continue;
+        const std::vector<CellIndex> add(trial.begin() + std::ptrdiff_t(piece.size()), trial.end());
+        bool ok = fits_with(add);
+        for (CellIndex c : add) ok = ok && !forbid[size_t(c)];
+        if (!ok) continue;
+        add_cells(add);
+        added = true;
+        if (on_growth) on_growth();
+      }
     }
     if (!added) break;
   }
   for (const Entry& en : front) slot_[size_t(en.u)] = -1;
 }
+
 
 bool Extractor::local_test(const std::vector<Piece>& pieces, const std::vector<CellIndex>& piece,
                            const std::vector<uint8_t>& in_piece) const {
@@ -490,28 +564,6 @@ void Extractor::accessibility() {
         r_lo_[size_t(a)] = std::min(r_lo_[size_t(a)], q);
         r_hi_[size_t(a)] = std::max(r_hi_[size_t(a)], q);
       }
-}
-
-double Extractor::box_excess(const std::vector<uint8_t>& in_piece) const {
-  if (!has_limit_) return 0;
-  MaterialBox b;
-  for (int64_t c = 0; c < cells_; ++c)
-    if (in_r(CellIndex(c)) && !in_piece[size_t(c)]) b.add(box_[size_t(c)]);
-  if (b.empty()) return 0;
-  std::array<double, 3> e{b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z}, w = limit_;
-  std::sort(e.begin(), e.end());
-  std::sort(w.begin(), w.end());
-  double excess = 0;
-  for (int a = 0; a < 3; ++a) excess += std::max(0.0, e[size_t(a)] - (w[size_t(a)] - slack_));
-  return excess;
-}
-
-bool Extractor::on_box_face(CellIndex c) const {
-  for (int a = 0; a < 3; ++a) {
-    const int q = coord(c, a);
-    if (q == r_lo_[size_t(a)] || q == r_hi_[size_t(a)]) return true;
-  }
-  return false;
 }
 
 }  // namespace interlock::detail

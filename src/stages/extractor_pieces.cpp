@@ -8,7 +8,7 @@
 
 namespace interlock::detail {
 
-double Extractor::score(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece) {
+double Extractor::score(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece, double excess) {
   clock_->add(int64_t(piece.size()));
   // Surface of R \ P minus surface of R: faces P now exposes in the remainder, minus the
   // faces of P that were on R's surface already.
@@ -36,7 +36,7 @@ double Extractor::score(const std::vector<CellIndex>& piece, const std::vector<u
         thin += nb <= 2;
       }
   }
-  return delta + knobs.thin_weight * thin + knobs.box_weight * box_excess(in_piece) + knobs.noise * rng_.uniform();
+  return delta + knobs.thin_weight * thin + knobs.box_weight * excess + knobs.noise * rng_.uniform();
 }
 
 void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
@@ -80,7 +80,7 @@ void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
     for (int e = 0; e < 6 && blocked_all; ++e)
       if (e != d1) blocked_all = remainder_contact(piece, in_piece, e) >= 0;
     if (!blocked_all) continue;
-    const double sc = score(piece, in_piece);
+    const double sc = score(piece, in_piece, box_excess(in_piece));
     out.push_back({{std::move(piece), d1}, sc});
   }
   // With a build volume the keys are ranked too (the box comes first); without one they
@@ -153,9 +153,10 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
     }
     if (!ok) continue;
     close_under_rays(piece, in_piece, d);
-    // Wrapping around the previous piece often cuts the remainder: reject that early.
     if (int64_t(piece.size()) > max_size) continue;
-    if (!remainder_connected(in_piece)) continue;
+    // Wrapping around the previous piece often cuts the remainder: what it cuts off comes
+    // along (the remainder must stay one region for the pieces after this one).
+    if (!remainder_connected(in_piece) && !absorb_cut_off(piece, in_piece, d, max_size)) continue;
     // S3: blocked in every other direction; along the previous piece's direction by the
     // remainder alone (it must not move out together with it). A direction that no
     // blocker/blockee pair can close is left to the exact test of S5.
@@ -203,8 +204,9 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
         if (!local_test(pieces, piece, in_piece)) return;
         // Before the base: what remains is the last part, so it must fit as well (or miss by
         // so little that repair_base can gather it).
-        if (last_cut && box_excess(in_piece) > knobs.near_excess) return;
-        const double sc = score(piece, in_piece) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target));
+        const double excess = box_excess(in_piece);
+        if (last_cut && excess > knobs.near_excess) return;
+        const double sc = score(piece, in_piece, excess) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target));
         if (sc < best) {
           best = sc;
           best_piece = piece;

@@ -48,17 +48,18 @@ TEST(FittingWindows, BoxesReachingPastTheirVoxelShortenTheWindow) {
   EXPECT_EQ(windows.front().lo[0], 0);
 }
 
-// Layouts from the search on a cube, each with a volume its base misses by one voxel
+// Layouts from the search on a cube (4 and 6 parts, 20 seeds each), each
+// with a volume its base misses by one voxel
 // along its longest side while every other part fits: a gathered layout verifies with
 // the volume; a refused one is unchanged.
 TEST(GatherBase, GatheredBasesFitAndVerify) {
   const std::array<int, 3> dims{6, 6, 6};
   const std::vector<MaterialBox> boxes = unit_boxes(dims);
   int gathered = 0, cases = 0;
-  for (uint64_t seed = 1; seed <= 12; ++seed) {
+  for (uint64_t run = 0; run < 40; ++run) {
     ExtractOptions o;
-    o.parts = 5;
-    o.seed = seed;
+    o.parts = run % 2 ? 6 : 4;
+    o.seed = 1 + run / 2;
     auto r = extract_parts(dims, std::vector<uint8_t>(216, 1), o);
     ASSERT_TRUE(r) << r.error().message;
     PartLayout layout = r.value().layout;
@@ -85,7 +86,7 @@ TEST(GatherBase, GatheredBasesFitAndVerify) {
       VerifyOptions v;
       v.build_volume = {int(limit[0]), int(limit[1]), int(limit[2])};
       const VerifyReport report = verify_interlocking(layout, v);
-      EXPECT_TRUE(report.ok) << "seed " << seed << ": " << (report.failures.empty() ? "" : report.failures[0].message);
+      EXPECT_TRUE(report.ok) << "run " << run << ": " << (report.failures.empty() ? "" : report.failures[0].message);
       // Only base cells moved, and only into other parts.
       for (size_t c = 0; c < layout.labels.size(); ++c)
         if (layout.labels[c] != before.labels[c]) {
@@ -93,7 +94,7 @@ TEST(GatherBase, GatheredBasesFitAndVerify) {
           EXPECT_NE(layout.labels[c], 0);
         }
     } else {
-      EXPECT_EQ(layout.labels, before.labels) << "seed " << seed;
+      EXPECT_EQ(layout.labels, before.labels) << "run " << run;
     }
   }
   ASSERT_GT(cases, 0);
