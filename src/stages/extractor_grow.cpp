@@ -464,8 +464,11 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
       added = true;
       if (on_growth) on_growth();
     }
-    // Stuck: every set left cuts the remainder. Take one with what it cuts off.
-    if (!added) {
+    // Stuck: every set left cuts the remainder. Take one with what it cuts off. Only with
+    // a build volume, where pieces must be compact and a stuck piece is a lost candidate
+    // (the Table 1 volumes); without one it costs more than it finds (each try searches
+    // the whole remainder: the 25^3 cube's 10 parts took 14.8 s instead of 5.9 s).
+    if (!added && has_limit_) {
       std::vector<int32_t> cutting;
       for (int32_t sl : retry)
         if (front[size_t(sl)].cuts && !front[size_t(sl)].fresh.empty()) cutting.push_back(sl);

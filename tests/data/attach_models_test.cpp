@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <string>
 
 #include "interlock/pipeline.h"
 #include "interlock/verify_interlocking.h"
@@ -31,21 +29,11 @@ TEST_P(AttachModels, TenSeedsAttachEveryVoxelAndVerify) {
   p.stop_before_extraction = true;
   auto run = run_pipeline(p);
   ASSERT_TRUE(run) << run.error().message;
-  // Fertility's thin handles leave a boundary voxel that no part can take without
-  // blocking on about one seed in 30 (29 of seeds 1..30, no build volume; README): one
-  // seed of the ten may fail there, with its message. Every other model: none.
-  const int may_fail = std::string(GetParam().file) == "fertility.off" ? 1 : 0;
-  int failed = 0;
   for (uint64_t seed = 1; seed <= uint64_t(test::seeds_for_run(10)); ++seed) {
     PipelineResult r = run.value();
     PipelineOptions o = p;
     o.grid.seed = seed;  // the extraction's seed (the grid is already made)
     Status st = make_parts(r, o);
-    if (!st && failed < may_fail) {
-      ++failed;
-      std::printf("seed %d allowed to fail: %s\n", int(seed), st.error().message.c_str());
-      continue;
-    }
     ASSERT_TRUE(st) << "seed " << seed << ": " << st.error().message;
     ASSERT_TRUE(r.attach.ok());
     EXPECT_EQ(r.attach.attached + std::count_if(r.initial_layout.labels.begin(), r.initial_layout.labels.end(),
