@@ -2,6 +2,7 @@
 // accessibility-weighted growth, connectivity and the exact local test C_j^K.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "detail/voxel_components.h"
@@ -177,6 +178,12 @@ bool Extractor::absorb_cut_off(std::vector<CellIndex>& piece, std::vector<uint8_
     // The regions of the remainder minus the piece; the largest stays the remainder.
     std::vector<CellIndex> first;  // one cell per region
     std::vector<int64_t> size;
+    // A cell was seen when its stamp lies in [s0, now]: no wrap of the stamps may fall
+    // inside this scan (each region takes one), so wrap them now if one could.
+    if (stamp_value_ > UINT32_MAX - uint32_t(cells_) - 1) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      stamp_value_ = 0;
+    }
     const uint32_t s0 = stamp_value_ + 1;
     for (int64_t c = 0; c < cells_; ++c) {
       if (!in_r(CellIndex(c)) || in_piece[size_t(c)] || (stamp_[size_t(c)] >= s0 && stamp_[size_t(c)] <= stamp_value_)) continue;
