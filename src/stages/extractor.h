@@ -111,8 +111,6 @@ class Extractor {
   /// Voxels by which the remainder minus the piece overshoots the build volume (sorted
   /// extents against sorted limits, summed); 0 without a build volume.
   double box_excess(const std::vector<uint8_t>& in_piece) const;
-  /// Voxels by which a box overshoots the build volume (sorted extents against sorted limits).
-  double excess_of(const MaterialBox& b) const;
   /// Whether c lies on a face of the remainder's box (as of the last accessibility()).
   bool on_box_face(CellIndex c) const;
   /// A remainder cell (not in the piece) right next to the piece along e, or -1: the
@@ -224,7 +222,7 @@ class Extractor {
 
   /// Ranking score of a finished candidate: how much the remainder's surface grows when the
   /// piece leaves it (a compact remainder keeps room to block the later pieces), plus noise.
-  /// `excess`: how far the remainder minus the piece is from fitting the parts left.
+  /// `excess`: box_excess(in_piece), which the caller has computed already.
   double score(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece, double excess);
 
   // --- the key (P12 K1..K6) ----------------------------------------------------------------

@@ -1,28 +1,23 @@
 // extractor_box.cpp — how far what remains of the domain is from fitting the build
 // volume, and where its box's faces are (the growth prefers them).
 #include <algorithm>
-#include <cmath>
 
 #include "stages/extractor.h"
 
 namespace interlock::detail {
-
-double Extractor::excess_of(const MaterialBox& b) const {
-  if (!has_limit_ || b.empty()) return 0;
-  std::array<double, 3> e{b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z}, w = limit_;
-  std::sort(e.begin(), e.end());
-  std::sort(w.begin(), w.end());
-  double excess = 0;
-  for (int a = 0; a < 3; ++a) excess += std::max(0.0, e[size_t(a)] - (w[size_t(a)] - slack_));
-  return excess;
-}
 
 double Extractor::box_excess(const std::vector<uint8_t>& in_piece) const {
   if (!has_limit_) return 0;
   MaterialBox b;
   for (int64_t c = 0; c < cells_; ++c)
     if (in_r(CellIndex(c)) && !in_piece[size_t(c)]) b.add(box_[size_t(c)]);
-  return excess_of(b);
+  if (b.empty()) return 0;
+  std::array<double, 3> e{b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z}, w = limit_;
+  std::sort(e.begin(), e.end());
+  std::sort(w.begin(), w.end());
+  double excess = 0;
+  for (int a = 0; a < 3; ++a) excess += std::max(0.0, e[size_t(a)] - (w[size_t(a)] - slack_));
+  return excess;
 }
 
 bool Extractor::on_box_face(CellIndex c) const {
