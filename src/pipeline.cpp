@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "detail/sha256.h"
 #include "detail/voxel_components.h"
@@ -42,6 +43,16 @@ VoxelCounts count(const VoxelGrid& grid) {
 }  // namespace
 
 namespace {
+/// A stage's error message without its closing advice ("...; try ..." or "...; use ..."),
+/// keeping a parenthesised note after it (the counts the automatic part count tried).
+std::string without_advice(const std::string& message) {
+  size_t cut = std::string::npos;
+  for (const char* mark : {"; try ", "; use "}) cut = std::min(cut, message.find(mark));
+  if (cut == std::string::npos) return message;
+  const size_t note = message.rfind(" (automatic part count:");
+  return message.substr(0, cut) + (note != std::string::npos && note > cut ? message.substr(note) : "");
+}
+
 /// What a run on one grid leaves for the next: the counts the automatic part count tried
 /// when it found none.
 struct GridLog {
@@ -82,11 +93,17 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
       if (g == 0) return r.error();
       break;
     }
-    why += (why.empty() ? "" : "; ") + ("resolution " + std::to_string(o.grid.resolution) + ": " + r.error().message);
+    why += (why.empty() ? "" : "; ") + ("resolution " + std::to_string(o.grid.resolution) + ": " + without_advice(r.error().message));
   }
-  return make_error(ErrorCode::NoSolution, std::string(options.auto_parts && options.build_volume_mm[0] > 0 ? "no part count fits the build volume"
-                                                                          : "no interlocking layout") +
-                                               " on any grid tried (" + why + ")");
+  // One line: what each grid ended with, then the advice once (each grid's message carries
+  // its own, the same every time).
+  const bool fit = options.auto_parts && options.build_volume_mm[0] > 0;
+  return make_error(ErrorCode::NoSolution,
+                    std::string(fit ? "no part count fits the build volume" : "no interlocking layout") +
+                        " on any grid tried (" + why + "); try " +
+                        (fit ? "a larger build volume (--printer, --build-volume) or a smaller --margin, "
+                             : "fewer parts (--parts), a larger --group-size, ") +
+                        "a longer --time-limit, or another --seed");
 }
 
 namespace {
@@ -257,10 +274,11 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
                         options.extraction.time_limit_s - spent() > 0.05;
       if (!more && log) log->tried.insert(log->tried.end(), r.counts_tried.begin(), r.counts_tried.end());
       if (!more)
-        return options.auto_parts ? make_error(st.error().code, st.error().message + " (automatic part count: tried " +
-                                                                    std::to_string(first) + " to " +
-                                                                    std::to_string(attempt.extraction.parts) + ")")
-                                  : st.error();
+        return options.auto_parts
+                   ? make_error(st.error().code,
+                                st.error().message + " (automatic part count: tried " + std::to_string(first) +
+                                    (first == attempt.extraction.parts ? "" : " to " + std::to_string(attempt.extraction.parts)) + ")")
+                   : st.error();
       ++attempt.extraction.parts;
     }
     if (!options.dump_dir.empty()) {
@@ -400,12 +418,13 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // the earlier ones left.
   const int64_t domain = limited ? std::count(reach_domain.begin(), reach_domain.end(), uint8_t(1)) : 0;
   const double rounds_started = extract.clock->seconds();
+  std::optional<Error> last_error;
   for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
     const int margin = round < 0 ? 0 : kBoundaryMarginVoxels - round;
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
     if (!volume) {
       if (round <= first_round) return volume.error();
-      break;
+      continue;  // the margin leaves no room: the smaller margins of the later rounds may
     }
     extract.build_volume = volume.value();
     extract.reach = round < 0 ? &reach : nullptr;
@@ -417,6 +436,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
+        last_error = extracted.error();
         if (!have && round + 1 < rounds && limited) break;  // a smaller margin next
         if (!have) return extracted.error();
         break;  // keep the best set so far: its leftovers say more than "no layout"
@@ -460,6 +480,12 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       if (r.attach.ok() && r.attach.weak == 0) break;
     }
   }
+  // Every round skipped or without a layout (the last one's error returns above only when
+  // it is the round that ran last): no parts to go on with.
+  if (!have)
+    return last_error ? *last_error
+                      : Error{ErrorCode::NoSolution, "no margin round could hold the internal voxels in " +
+                                                         std::to_string(extract.parts) + " parts of the build volume"};
   r.attach_tries = made;
   if (r.attach.ok() && r.attach.weak > 0)
     r.warnings.push_back(std::to_string(r.attach.weak) + " boundary voxels hang on their part by a weak connection " +

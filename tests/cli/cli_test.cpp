@@ -1,6 +1,8 @@
 // The binary's contract: exit codes, stdout/stderr discipline, --help, --json.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -357,6 +359,18 @@ TEST(Cli, NoSolutionExitsWith3AndAHint) {
   r = run_interlock({d.file("t.stl"), "--resolution", "12", "--parts", "30", "--time-limit", "1"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("fewer parts"), std::string::npos) << r.err;
+  // The automatic count over the finer grids: one line, each grid's end, the advice once.
+  // At 20 mm the two-voxel margin round has no room on the coarse grid: it used to end the
+  // margin rounds with no parts, and the seam stage then read an empty layout (a crash).
+  for (const char* volume : {"30x30x30", "20x20x20"}) {
+    r = run_interlock({d.file("t.stl"), "--build-volume", volume, "--margin", "0", "--time-limit", "1", "-q"});
+    EXPECT_EQ(r.exit_code, 3) << volume << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    for (const char* grid : {"resolution 12: ", "resolution 18: ", "resolution 24: "})
+      EXPECT_NE(r.err.find(grid), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("; try "), r.err.rfind("; try ")) << r.err;
+    EXPECT_NE(r.err.find("; try a larger build volume"), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace
