@@ -1,6 +1,7 @@
 // extractor_pieces.cpp — the candidates for each piece: keys (P12 K1..K6) and the next
 // pieces (P12 S1..S5, accepted by the exact local test), and how they are ranked.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -41,22 +42,29 @@ double Extractor::score(const std::vector<CellIndex>& piece, const std::vector<u
 
 void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
   const int64_t max_size = int64_t(std::ceil(double(target) * (1 + o_.size_tolerance)));
+  // K1: seeds at the top along d1 with exactly one more exposed face, perpendicular. They
+  // depend on d1 only: found once per direction (a scan of the grid, counted).
+  std::array<std::vector<std::pair<CellIndex, int>>, 6> seeds_along;
+  std::array<bool, 6> scanned{};
   for (int tries = 0; tries < kKeyTries && int(out.size()) < knobs.key_candidates; ++tries) {
     const int d1 = int(rng_.below(6));
-    // K1: seeds at the top along d1 with exactly one more exposed face, perpendicular.
-    std::vector<std::pair<CellIndex, int>> seeds;
-    for (int64_t c = 0; c < cells_; ++c) {
-      if (!in_r(CellIndex(c))) continue;
-      std::vector<CellIndex> r;
-      ray(CellIndex(c), d1, r);
-      if (!r.empty()) continue;
-      int exposed = 0, side = -1;
-      for (int e = 0; e < 6; ++e)
-        if (!in_r(step(CellIndex(c), e))) {
-          ++exposed;
-          if (e != d1) side = e;
-        }
-      if (exposed == 2 && side >= 0 && (side >> 1) != (d1 >> 1)) seeds.push_back({CellIndex(c), side});
+    std::vector<std::pair<CellIndex, int>>& seeds = seeds_along[size_t(d1)];
+    if (!scanned[size_t(d1)]) {
+      scanned[size_t(d1)] = true;
+      clock_->add(cells_);
+      for (int64_t c = 0; c < cells_; ++c) {
+        if (!in_r(CellIndex(c))) continue;
+        bool top = true;  // no remainder cell on the ray along d1
+        for (CellIndex q = step(CellIndex(c), d1); q >= 0 && top; q = step(q, d1)) top = !in_r(q);
+        if (!top) continue;
+        int exposed = 0, side = -1;
+        for (int e = 0; e < 6; ++e)
+          if (!in_r(step(CellIndex(c), e))) {
+            ++exposed;
+            if (e != d1) side = e;
+          }
+        if (exposed == 2 && side >= 0 && (side >> 1) != (d1 >> 1)) seeds.push_back({CellIndex(c), side});
+      }
     }
     if (seeds.empty()) continue;
     const auto [s, n] = seeds[rng_.below(seeds.size())];
