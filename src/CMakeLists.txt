@@ -38,6 +38,7 @@ add_library(interlock_core STATIC
   stages/extract_parts.cpp
   stages/gather_base.cpp
   stages/extractor_box.cpp
+  stages/extractor_connect.cpp
   stages/extractor_grow.cpp
   stages/extractor_pieces.cpp
   stages/balance_parts.cpp

@@ -1,0 +1,204 @@
+// extractor_connect.cpp — the extraction's connectivity tests: whether removing cells
+// keeps the remainder one region (a local 3x3x3 test, then lockstep searches from the
+// cell's neighbours), whether a piece is one region, and what a piece cuts off.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "stages/extractor.h"
+
+namespace interlock::detail {
+
+int Extractor::remaining_neighbours(CellIndex c, const std::vector<uint8_t>& removed, CellIndex out[6]) const {
+  int count = 0;
+  for (int d = 0; d < 6; ++d) {
+    const CellIndex q = step(c, d);
+    if (in_r(q) && !removed[size_t(q)]) out[count++] = q;
+  }
+  return count;
+}
+
+int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>& removed) {
+  // The cell's remaining face neighbours must be joined to each other through remainder
+  // cells that are not removed. Checked inside the 3x3x3 block around the cell only.
+  CellIndex targets[6];
+  const int count = remaining_neighbours(c, removed, targets);
+  clock_->add(4);
+  if (count <= 1) return 1;
+  // Constant-time first: are the neighbours joined inside the 3x3x3 block?
+  {
+    const int x0 = c % dims_[0], y0 = (c / dims_[0]) % dims_[1], z0 = c / (dims_[0] * dims_[1]);
+    auto alive = [&](int dx, int dy, int dz) {
+      const int x = x0 + dx, y = y0 + dy, z = z0 + dz;
+      if ((!dx && !dy && !dz) || x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return false;
+      const CellIndex q = (z * dims_[1] + y) * dims_[0] + x;
+      return in_r(q) && !removed[size_t(q)];
+    };
+    bool seen[27] = {};
+    int queue[27], head = 0, tail = 0;
+    const CellIndex t0 = targets[0];
+    const int sx = t0 % dims_[0] - x0, sy = (t0 / dims_[0]) % dims_[1] - y0, sz = t0 / (dims_[0] * dims_[1]) - z0;
+    queue[tail++] = (sz + 1) * 9 + (sy + 1) * 3 + (sx + 1);
+    seen[queue[0]] = true;
+    while (head < tail) {
+      const int p = queue[head++];
+      const int px = p % 3 - 1, py = (p / 3) % 3 - 1, pz = p / 9 - 1;
+      const int nb[6][3] = {{px + 1, py, pz}, {px - 1, py, pz}, {px, py + 1, pz}, {px, py - 1, pz}, {px, py, pz + 1}, {px, py, pz - 1}};
+      for (const auto& q : nb) {
+        if (q[0] < -1 || q[1] < -1 || q[2] < -1 || q[0] > 1 || q[1] > 1 || q[2] > 1) continue;
+        const int qi = (q[2] + 1) * 9 + (q[1] + 1) * 3 + (q[0] + 1);
+        if (seen[qi] || !alive(q[0], q[1], q[2])) continue;
+        seen[qi] = true;
+        queue[tail++] = qi;
+      }
+    }
+    bool all = true;
+    for (int t = 1; t < count && all; ++t) {
+      const CellIndex tq = targets[t];
+      const int tx = tq % dims_[0] - x0, ty = (tq / dims_[0]) % dims_[1] - y0, tz = tq / (dims_[0] * dims_[1]) - z0;
+      all = seen[(tz + 1) * 9 + (ty + 1) * 3 + (tx + 1)];
+    }
+    if (all) return 1;
+  }
+  return -1;  // joined, if at all, outside the block: the caller asks neighbours_joined()
+}
+
+bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& removed) {
+  // Lockstep BFS from each remaining neighbour of c through remainder cells that are not
+  // removed; regions that meet are merged. Joined once one region remains; cut as soon
+  // as a region runs out of cells alone (it is then a closed component). The cost is that
+  // of the smallest region or of the detour, not of the whole remainder.
+  CellIndex start[6];
+  const int k = remaining_neighbours(c, removed, start);
+  if (k <= 1) return true;
+  int parent[6];
+  for (int i = 0; i < k; ++i) parent[i] = i;
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  int groups = k;
+  owner_.resize(size_t(cells_));
+  int64_t visited = 0;  // counted on the search clock at either exit
+  const uint32_t st = next_stamp();
+  std::vector<CellIndex> queue[6];
+  size_t head[6] = {};
+  for (int i = 0; i < k; ++i) {
+    queue[i].push_back(start[i]);
+    if (stamp_[size_t(start[i])] == st) {  // two neighbours cannot coincide; kept for safety
+      const int a = find(i), b = find(owner_[size_t(start[i])]);
+      if (a != b) parent[a] = b, --groups;
+    }
+    stamp_[size_t(start[i])] = st;
+    owner_[size_t(start[i])] = int8_t(i);
+  }
+  while (groups > 1) {
+    for (int i = 0; i < k && groups > 1; ++i) {
+      if (head[i] >= queue[i].size()) {
+        // Region i is exhausted: if its group has no other live region, it is closed.
+        bool live = false;
+        for (int j = 0; j < k && !live; ++j) live = j != i && find(j) == find(i) && head[j] < queue[j].size();
+        if (!live) {
+          clock_->add(visited);
+          return false;
+        }
+        continue;
+      }
+      const CellIndex x = queue[i][head[i]++];
+      ++visited;
+      for (int d = 0; d < 6; ++d) {
+        const CellIndex q = step(x, d);
+        if (!in_r(q) || removed[size_t(q)] || q == c) continue;
+        if (stamp_[size_t(q)] == st) {
+          const int a = find(i), b = find(owner_[size_t(q)]);
+          if (a != b) {
+            parent[a] = b;
+            --groups;
+          }
+          continue;
+        }
+        stamp_[size_t(q)] = st;
+        owner_[size_t(q)] = int8_t(i);
+        queue[i].push_back(q);
+      }
+    }
+  }
+  clock_->add(visited);
+  return true;
+}
+
+bool Extractor::removal_keeps_remainder_connected(const std::vector<CellIndex>& cells, std::vector<uint8_t>& in_set) {
+  // Remove the cells one by one; each removal keeps the remainder connected when the
+  // cell's remaining neighbours stay joined (the remainder is connected before).
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const CellIndex c = cells[i];
+    in_set[size_t(c)] = 1;
+    if (locally_connected_without(c, in_set) == 1 || neighbours_joined(c, in_set)) continue;
+    for (size_t j = 0; j <= i; ++j) in_set[size_t(cells[j])] = 0;
+    return false;
+  }
+  return true;
+}
+
+bool Extractor::remainder_connected(const std::vector<uint8_t>& in_set) {
+  CellIndex start = -1;
+  int64_t total = 0;
+  for (int64_t c = 0; c < cells_; ++c)
+    if (in_r(CellIndex(c)) && !in_set[size_t(c)]) {
+      ++total;
+      if (start < 0) start = CellIndex(c);
+    }
+  return start >= 0 && reach(start, [&](CellIndex q) { return in_r(q) && !in_set[size_t(q)]; }) == total;
+}
+
+bool Extractor::absorb_cut_off(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_piece, int d, int64_t max_size) {
+  for (int round = 0; round < 4; ++round) {
+    // The regions of the remainder minus the piece; the largest stays the remainder.
+    std::vector<CellIndex> first;  // one cell per region
+    std::vector<int64_t> size;
+    // A cell was seen when its stamp lies in [s0, now]: no wrap of the stamps may fall
+    // inside this scan (each region takes one), so wrap them now if one could.
+    if (stamp_value_ > UINT32_MAX - uint32_t(cells_) - 1) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      stamp_value_ = 0;
+    }
+    const uint32_t s0 = stamp_value_ + 1;
+    for (int64_t c = 0; c < cells_; ++c) {
+      if (!in_r(CellIndex(c)) || in_piece[size_t(c)] || (stamp_[size_t(c)] >= s0 && stamp_[size_t(c)] <= stamp_value_)) continue;
+      first.push_back(CellIndex(c));
+      size.push_back(reach(CellIndex(c), [&](CellIndex q) { return in_r(q) && !in_piece[size_t(q)]; }));
+    }
+    if (first.size() <= 1) return !first.empty();
+    const size_t keep = size_t(std::max_element(size.begin(), size.end()) - size.begin());
+    std::vector<CellIndex> grown;
+    for (size_t k = 0; k < first.size(); ++k) {
+      if (k == keep) continue;
+      const uint32_t s = next_stamp();
+      std::vector<CellIndex> queue{first[k]};
+      stamp_[size_t(first[k])] = s;
+      for (size_t h = 0; h < queue.size(); ++h)
+        for (int e = 0; e < 6; ++e) {
+          const CellIndex q = step(queue[h], e);
+          if (in_r(q) && !in_piece[size_t(q)] && stamp_[size_t(q)] != s) {
+            stamp_[size_t(q)] = s;
+            queue.push_back(q);
+          }
+        }
+      clock_->add(int64_t(queue.size()));
+      for (CellIndex q : queue) {
+        in_piece[size_t(q)] = 1;
+        grown.push_back(q);
+      }
+    }
+    close_under_rays(grown, in_piece, d);
+    piece.insert(piece.end(), grown.begin(), grown.end());
+    if (int64_t(piece.size()) > max_size) return false;
+  }
+  return false;
+}
+
+bool Extractor::piece_connected(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece) {
+  return reach(piece.front(), [&](CellIndex q) { return bool(in_piece[size_t(q)]); }) == int64_t(piece.size());
+}
+
+}  // namespace interlock::detail
