@@ -248,6 +248,7 @@ class Extractor {
   std::vector<CellIndex> parent_;
   std::vector<int32_t> slot_;
   std::vector<int8_t> owner_;
+  std::array<std::vector<CellIndex>, 6> join_queue_;  // neighbours_joined(): one search per neighbour
   std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights  // neighbours_joined(): which search reached a cell  // expand(): frontier slot of a cell, -1 when none
   SearchClock own_clock_;
   SearchClock* clock_;

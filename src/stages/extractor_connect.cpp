@@ -2,6 +2,7 @@
 // keeps the remainder one region (a local 3x3x3 test, then lockstep searches from the
 // cell's neighbours), whether a piece is one region, and what a piece cuts off.
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -25,40 +26,48 @@ int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>
   const int count = remaining_neighbours(c, removed, targets);
   clock_->add(4);
   if (count <= 1) return 1;
-  // Constant-time first: are the neighbours joined inside the 3x3x3 block?
+  // Constant-time first: are the neighbours joined inside the 3x3x3 block? The block's
+  // live cells as bits (index (z+1)*9 + (y+1)*3 + (x+1)), flooded from the first neighbour.
   {
     const int x0 = c % dims_[0], y0 = (c / dims_[0]) % dims_[1], z0 = c / (dims_[0] * dims_[1]);
-    auto alive = [&](int dx, int dy, int dz) {
-      const int x = x0 + dx, y = y0 + dy, z = z0 + dz;
-      if ((!dx && !dy && !dz) || x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return false;
-      const CellIndex q = (z * dims_[1] + y) * dims_[0] + x;
-      return in_r(q) && !removed[size_t(q)];
+    uint32_t alive = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = x0 + dx, y = y0 + dy, z = z0 + dz;
+          if ((!dx && !dy && !dz) || x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) continue;
+          const CellIndex q = (z * dims_[1] + y) * dims_[0] + x;
+          if (in_r(q) && !removed[size_t(q)]) alive |= 1u << ((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1));
+        }
+    auto bit_of = [&](CellIndex q) {
+      const int dx = q % dims_[0] - x0, dy = (q / dims_[0]) % dims_[1] - y0, dz = q / (dims_[0] * dims_[1]) - z0;
+      return 1u << ((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1));
     };
-    bool seen[27] = {};
-    int queue[27], head = 0, tail = 0;
-    const CellIndex t0 = targets[0];
-    const int sx = t0 % dims_[0] - x0, sy = (t0 / dims_[0]) % dims_[1] - y0, sz = t0 / (dims_[0] * dims_[1]) - z0;
-    queue[tail++] = (sz + 1) * 9 + (sy + 1) * 3 + (sx + 1);
-    seen[queue[0]] = true;
-    while (head < tail) {
-      const int p = queue[head++];
-      const int px = p % 3 - 1, py = (p / 3) % 3 - 1, pz = p / 9 - 1;
-      const int nb[6][3] = {{px + 1, py, pz}, {px - 1, py, pz}, {px, py + 1, pz}, {px, py - 1, pz}, {px, py, pz + 1}, {px, py, pz - 1}};
-      for (const auto& q : nb) {
-        if (q[0] < -1 || q[1] < -1 || q[2] < -1 || q[0] > 1 || q[1] > 1 || q[2] > 1) continue;
-        const int qi = (q[2] + 1) * 9 + (q[1] + 1) * 3 + (q[0] + 1);
-        if (seen[qi] || !alive(q[0], q[1], q[2])) continue;
-        seen[qi] = true;
-        queue[tail++] = qi;
+    // Face neighbours within the block, per bit.
+    static const std::array<uint32_t, 27> kNeighbours = [] {
+      std::array<uint32_t, 27> nb{};
+      for (int i = 0; i < 27; ++i) {
+        const int x = i % 3, y = (i / 3) % 3, z = i / 9;
+        if (x > 0) nb[size_t(i)] |= 1u << (i - 1);
+        if (x < 2) nb[size_t(i)] |= 1u << (i + 1);
+        if (y > 0) nb[size_t(i)] |= 1u << (i - 3);
+        if (y < 2) nb[size_t(i)] |= 1u << (i + 3);
+        if (z > 0) nb[size_t(i)] |= 1u << (i - 9);
+        if (z < 2) nb[size_t(i)] |= 1u << (i + 9);
       }
+      return nb;
+    }();
+    uint32_t seen = bit_of(targets[0]), frontier = seen;
+    while (frontier) {
+      const int i = __builtin_ctz(frontier);
+      frontier &= frontier - 1;
+      const uint32_t add = kNeighbours[size_t(i)] & alive & ~seen;
+      seen |= add;
+      frontier |= add;
     }
-    bool all = true;
-    for (int t = 1; t < count && all; ++t) {
-      const CellIndex tq = targets[t];
-      const int tx = tq % dims_[0] - x0, ty = (tq / dims_[0]) % dims_[1] - y0, tz = tq / (dims_[0] * dims_[1]) - z0;
-      all = seen[(tz + 1) * 9 + (ty + 1) * 3 + (tx + 1)];
-    }
-    if (all) return 1;
+    uint32_t want = 0;
+    for (int t = 1; t < count; ++t) want |= bit_of(targets[t]);
+    if ((seen & want) == want) return 1;
   }
   return -1;  // joined, if at all, outside the block: the caller asks neighbours_joined()
 }
@@ -81,7 +90,8 @@ bool Extractor::neighbours_joined(CellIndex c, const std::vector<uint8_t>& remov
   owner_.resize(size_t(cells_));
   int64_t visited = 0;  // counted on the search clock at either exit
   const uint32_t st = next_stamp();
-  std::vector<CellIndex> queue[6];
+  std::array<std::vector<CellIndex>, 6>& queue = join_queue_;  // kept: no allocation per call
+  for (std::vector<CellIndex>& q : queue) q.clear();
   size_t head[6] = {};
   for (int i = 0; i < k; ++i) {
     queue[i].push_back(start[i]);
