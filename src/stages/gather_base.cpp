@@ -25,10 +25,14 @@ bool CellWindow::contains(const std::array<int, 3>& dims, CellIndex c) const {
   return true;
 }
 
-std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
-                                        const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit,
-                                        double slack) {
-  std::vector<CellWindow> all;
+namespace {
+
+/// Calls visit(window) for every fitting window (fitting_windows' set, unsorted, with
+/// repeats).
+template <class Visit>
+void visit_fitting_windows(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                           const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit, double slack,
+                           Visit&& visit) {
   const int nx = dims[0], ny = dims[1], nz = dims[2];
   const int64_t cells = int64_t(nx) * ny * nz;
   // Prefix sums of the mask: any window's count in O(1).
@@ -84,12 +88,24 @@ std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const st
         for (int x = 0; x < nx; ++x) {
           const std::array<int, 3> lo{x, y, z}, hi{end[0][size_t(x)], end[1][size_t(y)], end[2][size_t(z)]};
           if (hi[0] <= x || hi[1] <= y || hi[2] <= z) continue;
-          if (const int64_t n = count(lo, hi); n > 0) all.push_back({lo, hi, n});
+          if (const int64_t n = count(lo, hi); n > 0) visit(CellWindow{lo, hi, n});
         }
   } while (std::next_permutation(order.begin(), order.end()));
-  std::sort(all.begin(), all.end(), [](const CellWindow& a, const CellWindow& b) {
-    return a.count != b.count ? a.count > b.count : std::tie(a.lo, a.hi) < std::tie(b.lo, b.hi);
-  });
+}
+
+/// fitting_windows' order: most cells first, ties in a fixed order.
+bool comes_before(const CellWindow& a, const CellWindow& b) {
+  return a.count != b.count ? a.count > b.count : std::tie(a.lo, a.hi) < std::tie(b.lo, b.hi);
+}
+
+}  // namespace
+
+std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                                        const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit,
+                                        double slack) {
+  std::vector<CellWindow> all;
+  visit_fitting_windows(dims, mask, boxes, limit, slack, [&](const CellWindow& w) { all.push_back(w); });
+  std::sort(all.begin(), all.end(), comes_before);
   all.erase(std::unique(all.begin(), all.end(),
                         [](const CellWindow& a, const CellWindow& b) { return a.lo == b.lo && a.hi == b.hi; }),
             all.end());
@@ -101,12 +117,15 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
   const int64_t cells = layout.cell_count();
   std::vector<uint8_t> in_base(size_t(cells), 0);
   for (int64_t c = 0; c < cells; ++c) in_base[size_t(c)] = layout.labels[size_t(c)] == base;
-  const std::vector<CellWindow> windows = fitting_windows(layout.dims, in_base, boxes, limits.limit, limits.slack);
-  auto chosen = windows.begin();
-  if (keep >= 0)
-    chosen = std::find_if(windows.begin(), windows.end(), [&](const CellWindow& w) { return w.contains(layout.dims, keep); });
-  if (chosen == windows.end()) return false;
-  const CellWindow& w = *chosen;
+  // The first of fitting_windows' order (that holds `keep`), without sorting them all.
+  CellWindow w;
+  bool found = false;
+  visit_fitting_windows(layout.dims, in_base, boxes, limits.limit, limits.slack, [&](const CellWindow& v) {
+    if (keep >= 0 && !v.contains(layout.dims, keep)) return;
+    if (!found || comes_before(v, w)) w = v;
+    found = true;
+  });
+  if (!found) return false;
   std::vector<CellIndex> out;
   for (int64_t c = 0; c < cells; ++c)
     if (in_base[size_t(c)] && !w.contains(layout.dims, CellIndex(c))) out.push_back(CellIndex(c));
