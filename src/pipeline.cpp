@@ -424,7 +424,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
     if (!volume) {
       if (round <= first_round) return volume.error();
-      continue;  // the margin leaves no room: the smaller margins of the later rounds may
+      continue;  // no room with this margin; the later rounds' smaller margins may have some
     }
     extract.build_volume = volume.value();
     extract.reach = round < 0 ? &reach : nullptr;
