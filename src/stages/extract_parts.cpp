@@ -100,6 +100,7 @@ bool Extractor::repair_base(std::vector<Piece>& pieces, std::vector<CellIndex>& 
   limits.slack = slack_;
   limits.group_size = o_.group_size;
   limits.max_cells = knobs.repair_cells;
+  limits.clock = clock_;
   if (!gather_base(layout, PartId(n), box_, limits)) return false;
   for (Piece& p : pieces) p.cells.clear();
   base.clear();

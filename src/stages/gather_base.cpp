@@ -125,6 +125,8 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
     if (!found || comes_before(v, w)) w = v;
     found = true;
   });
+  // The window scan: prefix sums and six axis orders over the grid.
+  if (limits.clock) limits.clock->add(7 * cells);
   if (!found) return false;
   std::vector<CellIndex> out;
   for (int64_t c = 0; c < cells; ++c)
@@ -158,6 +160,9 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
         b.add(boxes[size_t(c)]);
         if (!fits_build_volume(b, limits.limit, limits.slack)) continue;
         layout.labels[size_t(c)] = to;
+        // A verifier call costs about one unit per cell (BM_Verify: 0.125 ms on 2,197 cells
+        // in 10 parts; a unit is 0.1 us).
+        if (limits.clock) limits.clock->add(cells);
         if (verify_interlocking(layout, verify).ok) {
           part_box[size_t(to)] = b;
           moved = true;

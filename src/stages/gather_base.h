@@ -9,6 +9,7 @@
 
 #include "interlock/material_boxes.h"
 #include "interlock/parts.h"
+#include "interlock/search_clock.h"
 
 namespace interlock::detail {
 
@@ -31,6 +32,9 @@ struct GatherLimits {
   double slack = 0;                       ///< as fits_build_volume's
   int group_size = 3;
   int64_t max_cells = 40;  ///< a base with more cells outside its best window is left alone
+  /// When set, the work is counted on it (the part search's clock): the window scan and
+  /// each verifier call, so that a search that repairs often still stops by its budget.
+  SearchClock* clock = nullptr;
 };
 
 /// Moves the cells of part `base` outside its best fitting window, farthest first, to a

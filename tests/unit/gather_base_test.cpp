@@ -80,9 +80,14 @@ TEST(GatherBase, GatheredBasesFitAndVerify) {
     GatherLimits limits;
     limits.limit = limit;
     limits.max_cells = 216;
+    SearchClock clock;  // the work is counted: the window scan, and a verifier call per move
+    limits.clock = &clock;
     const PartLayout before = layout;
     if (gather_base(layout, base, boxes, limits)) {
       ++gathered;
+      int64_t moved = 0;
+      for (size_t c = 0; c < layout.labels.size(); ++c) moved += layout.labels[c] != before.labels[c];
+      EXPECT_GE(clock.units(), 7 * 216 + moved * 216) << "run " << run;
       VerifyOptions v;
       v.build_volume = {int(limit[0]), int(limit[1]), int(limit[2])};
       const VerifyReport report = verify_interlocking(layout, v);
