@@ -406,9 +406,11 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // part's box (expected_reach_in_voxels); then the uniform margins.
   std::vector<MaterialBox> reach;
   std::vector<uint8_t> reach_domain;  // the internal voxels the parts are extracted from
+  std::vector<CellIndex> owners;      // which of them each boundary voxel was counted with
   if (limited) {
     reach_domain = detail::largest_component(r.grid.dims, internal);
     reach = expected_reach_in_voxels(r.voxels, r.material, reach_domain);
+    owners = reach_owners(r.voxels, reach_domain);
     for (int a = 0; a < 3; ++a) extract.build_volume_reach[size_t(a)] = options.build_volume_mm[size_t(a)] / r.grid.voxel_size;
   }
   const int first_round = limited ? -1 : 0;
@@ -428,6 +430,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     }
     extract.build_volume = volume.value();
     extract.reach = round < 0 ? &reach : nullptr;
+    attach.owner = round < 0 ? &owners : nullptr;  // attach as the reach round planned
     const double left = options.extraction.time_limit_s - (extract.clock->seconds() - rounds_started);
     extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / (rounds - round);
     const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
@@ -461,6 +464,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
         report.attached += more.attached;
         report.weak += more.weak;
         report.forced += more.forced;
+        report.by_owner += more.by_owner;
         report.passes += more.passes;
         report.rejected.weak_connection += more.rejected.weak_connection;
         report.rejected.build_volume += more.rejected.build_volume;

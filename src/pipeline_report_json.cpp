@@ -68,6 +68,7 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
            {{"tries", r.attach_tries},
             {"passes", r.attach.passes},
             {"attached", r.attach.attached},
+            {"as_planned", r.attach.by_owner},
             {"room_made", r.attach.room_made},
             {"unattached", r.attach.unattached.size()},
             {"rejected",

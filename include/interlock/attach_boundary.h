@@ -41,6 +41,11 @@ struct AttachOptions {
   /// After Algorithm 1 stalls, attach what is left over weak connections too (counted in
   /// AttachReport::weak; the pipeline prefers a set of parts that needs none).
   bool weak_fallback = true;
+  /// When set (per cell, reach_owners): before Algorithm 1, each voxel joins the part of
+  /// the domain cell it was counted with when the extraction sized the parts
+  /// (ExtractOptions::reach), with the same checks, in passes until none attaches; the
+  /// parts then stay within the boxes the extraction planned. Algorithm 1 takes the rest.
+  const std::vector<CellIndex>* owner = nullptr;
 };
 
 /// Why a candidate part was passed over (counted over the whole stage).
@@ -52,6 +57,7 @@ struct AttachReport {
   int passes = 0;
   int64_t attached = 0;  ///< all attached voxels, the forced ones included
   int64_t forced = 0;    ///< attached by the forced pass
+  int64_t by_owner = 0;  ///< attached to the part planned for them (AttachOptions::owner)
   int64_t weak = 0;      ///< attached over a weak connection (the fallback)
   int64_t room_made = 0; ///< placed after a neighbouring part made room (make_room_for_unattached)
   std::vector<CellIndex> unattached;  ///< empty on success

@@ -42,6 +42,10 @@ std::vector<MaterialBox> material_reach_boxes(const TriMesh& model, const VoxelG
 std::vector<MaterialBox> expected_reach_in_voxels(const VoxelGrid& grid, const std::vector<MaterialBox>& material,
                                                   const std::vector<uint8_t>& domain);
 
+/// That breadth-first search's owners: per cell, the cell of `domain` whose box holds it
+/// (itself for a domain cell), or -1 (empty cells, and cells no material face reaches).
+std::vector<CellIndex> reach_owners(const VoxelGrid& grid, const std::vector<uint8_t>& domain);
+
 /// Whether a box of this size fits `limit_mm` in some axis-aligned orientation, with
 /// `slack_mm` to spare on every axis (room for the float32 rounding of the STL).
 bool fits_build_volume(const MaterialBox& box, const std::array<double, 3>& limit_mm, double slack_mm = 1e-3);

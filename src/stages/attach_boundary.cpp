@@ -147,6 +147,33 @@ AttachReport attach_boundary_voxels(PartLayout& layout, const VoxelGrid& grid, c
     if (layout.labels[size_t(c)] != 0) c = -1;
   pending.erase(std::remove(pending.begin(), pending.end(), CellIndex(-1)), pending.end());
   report.attached += report.forced;
+  // The planned parts first: a voxel joins its owner's part when that part is a
+  // neighbour over a normal or strong face and takes it under Algorithm 1's checks.
+  if (options.owner && options.owner->size() == layout.labels.size())
+    for (int64_t attached = 1; attached > 0 && !pending.empty();) {
+      attached = 0;
+      std::vector<CellIndex> left;
+      for (CellIndex v : pending) {
+        const CellIndex o = (*options.owner)[size_t(v)];
+        const PartId k = o >= 0 ? layout.labels[size_t(o)] : PartId(0);
+        bool joined = false;
+        if (k > 0 && at.fits(v, k) && !at.in_earlier_sweep(v, k) && !at.blocked_ahead(v, k))
+          for (int d = 0; d < 6 && !joined; ++d) {
+            const CellIndex q = at.neighbour(v, d);
+            if (q >= 0 && layout.labels[size_t(q)] == k && connection_of(at.contact(v, d, q)) >= Connection::Normal) {
+              at.add(v, k);
+              joined = true;
+            }
+          }
+        if (joined)
+          ++attached;
+        else
+          left.push_back(v);
+      }
+      report.by_owner += attached;
+      report.attached += attached;
+      pending.swap(left);
+    }
   // Algorithm 1; then, if voxels are left, the same passes accepting weak connections
   // (contact in (0, 0.05]) as a last resort, counted apart (the caller decides).
   for (int round = 0; round < (options.weak_fallback ? 2 : 1) && !pending.empty(); ++round) {

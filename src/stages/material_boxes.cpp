@@ -150,8 +150,7 @@ std::vector<MaterialBox> material_reach_boxes(const TriMesh& model, const VoxelG
   return reach;
 }
 
-std::vector<MaterialBox> expected_reach_in_voxels(const VoxelGrid& grid, const std::vector<MaterialBox>& material,
-                                                  const std::vector<uint8_t>& domain) {
+std::vector<CellIndex> reach_owners(const VoxelGrid& grid, const std::vector<uint8_t>& domain) {
   const GridSpec& s = grid.spec;
   const auto& d = s.dims;
   const size_t n = size_t(s.cell_count());
@@ -175,6 +174,14 @@ std::vector<MaterialBox> expected_reach_in_voxels(const VoxelGrid& grid, const s
       queue.push_back(nb);
     }
   }
+  return owner;
+}
+
+std::vector<MaterialBox> expected_reach_in_voxels(const VoxelGrid& grid, const std::vector<MaterialBox>& material,
+                                                  const std::vector<uint8_t>& domain) {
+  const GridSpec& s = grid.spec;
+  const size_t n = size_t(s.cell_count());
+  const std::vector<CellIndex> owner = reach_owners(grid, domain);
   std::vector<MaterialBox> reach(n);
   const double h = s.voxel_size;
   for (size_t c = 0; c < n; ++c) {

@@ -47,6 +47,48 @@ AttachOptions paper() {
   return o;
 }
 
+// Part 1 (0,0) leaves +y; part 2 is (1,1) and (2,1). The voxel (1,0) touches both, part 1
+// over a full face, part 2 over 0.3.
+Scene later_part_ahead() {
+  Scene s({3, 2, 1}, 2, {2, -1});
+  s.cell(0, 0, 0, 1);
+  s.cell(1, 1, 0, 2);
+  s.cell(2, 1, 0, 2);
+  s.cell(1, 0, 0, 0);
+  s.contact(1, 0, 0, 2, 0.3f);  // towards part 2
+  s.contact(1, 1, 0, 3, 0.3f);
+  return s;
+}
+
+// A voxel between part 1 (left, leaving -x, away from it) and part 2 (right), the last
+// part, which never moves; half a face of contact with part 1.
+Scene between_two_parts() {
+  Scene s({3, 1, 1}, 2, {1, -1});
+  s.cell(0, 0, 0, 1);
+  s.cell(2, 0, 0, 2);
+  s.cell(1, 0, 0, 0);
+  s.contact(1, 0, 0, 1, 0.5f);  // towards part 1
+  s.contact(0, 0, 0, 0, 0.5f);
+  return s;
+}
+
+// Part 2 = (3..4), part 1 = (0); boundary voxels (1) and (2), (1) with no contact to part 1
+// unless `touching`.
+Scene chain_off_the_last_part(bool touching) {
+  Scene s({5, 1, 1}, 2, {1, -1});
+  s.cell(3, 0, 0, 1);
+  s.cell(4, 0, 0, 2);
+  s.layout.labels[size_t(s.at(3, 0, 0))] = 2;
+  s.cell(0, 0, 0, 1);
+  s.cell(1, 0, 0, 0);
+  s.cell(2, 0, 0, 0);
+  if (!touching) {
+    s.contact(1, 0, 0, 1, 0.0f);
+    s.contact(0, 0, 0, 0, 0.0f);
+  }
+  return s;
+}
+
 TEST(AttachBoundary, WeakConnectionIsPassedOver) {
   Scene s({3, 1, 1}, 2, {0, -1});
   s.cell(0, 0, 0, 1);
@@ -107,16 +149,8 @@ TEST(AttachBoundary, AVoxelInAnEarlierPartsSweepIsNotGivenToALaterPart) {
 }
 
 TEST(AttachBoundary, AVoxelWithALaterPartAheadGoesElsewhere) {
-  // Part 1 (0,0) leaves +y; part 2 is (1,1) and (2,1). The voxel (1,0) touches both, part 1
-  // over a full face; given to part 1 it would run into (1,1) on the way out, so it goes to
-  // part 2.
-  Scene s({3, 2, 1}, 2, {2, -1});
-  s.cell(0, 0, 0, 1);
-  s.cell(1, 1, 0, 2);
-  s.cell(2, 1, 0, 2);
-  s.cell(1, 0, 0, 0);
-  s.contact(1, 0, 0, 2, 0.3f);  // towards part 2
-  s.contact(1, 1, 0, 3, 0.3f);
+  // Given to part 1 the voxel would run into (1,1) on the way out, so it goes to part 2.
+  Scene s = later_part_ahead();
   const AttachReport r = attach_boundary_voxels(s.layout, s.grid, s.classes, paper());
   EXPECT_TRUE(r.ok());
   EXPECT_EQ(r.rejected.blocked_ahead, 1);
@@ -126,13 +160,7 @@ TEST(AttachBoundary, AVoxelWithALaterPartAheadGoesElsewhere) {
 }
 
 TEST(AttachBoundary, LargestContactAreaWins) {
-  // A voxel between part 1 (left) and part 2 (right), the last part, which never moves.
-  Scene s({3, 1, 1}, 2, {1, -1});  // part 1 leaves -x, away from the voxel
-  s.cell(0, 0, 0, 1);
-  s.cell(2, 0, 0, 2);
-  s.cell(1, 0, 0, 0);
-  s.contact(1, 0, 0, 1, 0.5f);  // towards part 1
-  s.contact(0, 0, 0, 0, 0.5f);
+  Scene s = between_two_parts();
   Scene t = s;
   ASSERT_TRUE(attach_boundary_voxels(s.layout, s.grid, s.classes, paper()).ok());
   EXPECT_EQ(s.layout.labels[size_t(s.at(1, 0, 0))], 2);
@@ -147,20 +175,53 @@ TEST(AttachBoundary, LargestContactAreaWins) {
 
 TEST(AttachBoundary, LaterPassesReachVoxelsBehindOthers) {
   // A chain of boundary voxels off the last part: cell order visits the far end first, so
-  // it can only attach after its neighbour did, in a later pass.
-  Scene s({5, 1, 1}, 2, {1, -1});
-  s.cell(3, 0, 0, 1);
-  s.cell(4, 0, 0, 2);
-  s.layout.labels[size_t(s.at(3, 0, 0))] = 2;  // part 2 = (3..4), part 1 elsewhere: (0)
-  s.cell(0, 0, 0, 1);
-  s.cell(1, 0, 0, 0);
-  s.cell(2, 0, 0, 0);
-  s.contact(1, 0, 0, 1, 0.0f);  // (1) does not touch part 1: it must come from the right
-  s.contact(0, 0, 0, 0, 0.0f);
+  // it can only attach after its neighbour did, in a later pass ((1) does not touch part 1:
+  // it must come from the right).
+  Scene s = chain_off_the_last_part(false);
   const AttachReport r = attach_boundary_voxels(s.layout, s.grid, s.classes, paper());
   EXPECT_TRUE(r.ok());
   EXPECT_EQ(r.passes, 2);
   EXPECT_EQ(s.layout.labels[size_t(s.at(1, 0, 0))], 2);
+  EXPECT_EQ(s.layout.labels[size_t(s.at(2, 0, 0))], 2);
+}
+
+// Algorithm 1 after the planned attachment: `plan` gives (voxel, its owner) pairs.
+AttachReport attach_as_planned(Scene& s, const std::vector<std::pair<CellIndex, CellIndex>>& plan) {
+  std::vector<CellIndex> owner(s.layout.labels.size(), -1);
+  for (const auto& [voxel, by] : plan) owner[size_t(voxel)] = by;
+  AttachOptions o = paper();
+  o.owner = &owner;
+  return attach_boundary_voxels(s.layout, s.grid, s.classes, o);
+}
+
+TEST(AttachBoundary, ThePlannedOwnersPartComesFirst) {
+  // By area the voxel goes to part 2 (LargestContactAreaWins); planned with part 1's cell
+  // (the reach round's owner) it joins part 1.
+  Scene s = between_two_parts();
+  const AttachReport r = attach_as_planned(s, {{s.at(1, 0, 0), s.at(0, 0, 0)}});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.by_owner, 1);
+  EXPECT_EQ(r.attached, 1);
+  EXPECT_EQ(s.layout.labels[size_t(s.at(1, 0, 0))], 1);
+}
+
+TEST(AttachBoundary, AnOwnersPartThatMayNotTakeAVoxelLeavesItToAlgorithm1) {
+  // The voxel planned for part 1, which could not leave with it: Algorithm 1 gives it to
+  // part 2.
+  Scene s = later_part_ahead();
+  const AttachReport r = attach_as_planned(s, {{s.at(1, 0, 0), s.at(0, 0, 0)}});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.by_owner, 0);
+  EXPECT_EQ(s.layout.labels[size_t(s.at(1, 0, 0))], 2);
+}
+
+TEST(AttachBoundary, PlannedVoxelsBehindOthersJoinInLaterPasses) {
+  // The chain planned for part 2, (1) touching part 1 over a full face: (1) waits for (2).
+  Scene s = chain_off_the_last_part(true);
+  const AttachReport r = attach_as_planned(s, {{s.at(1, 0, 0), s.at(3, 0, 0)}, {s.at(2, 0, 0), s.at(3, 0, 0)}});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.by_owner, 2);
+  EXPECT_EQ(s.layout.labels[size_t(s.at(1, 0, 0))], 2);  // by area it would join part 1
   EXPECT_EQ(s.layout.labels[size_t(s.at(2, 0, 0))], 2);
 }
 

@@ -127,6 +127,8 @@ TEST(MaterialBoxes, ExpectedReachGathersTheNearestBoundaryVoxels) {
   expect_box(reach[1], {0.5, 0, 0}, {2, 1, 1});
   expect_box(reach[2], {2, 0, 0}, {3.5, 1, 1});
   EXPECT_TRUE(reach[0].empty());
+  // The owners behind it: each domain cell owns itself, each end voxel its neighbour.
+  EXPECT_EQ(reach_owners(g, domain), (std::vector<CellIndex>{1, 1, 2, 2}));
 }
 
 }  // namespace
