@@ -57,6 +57,15 @@ bool Extractor::attempt(std::vector<Piece>& pieces) {
     for (CellIndex c : p.cells) label_[size_t(c)] = int16_t(level + 1);
     remaining -= int64_t(p.cells.size());
     pieces.push_back(std::move(p));
+    // What remains must still be coverable by the boxes of the parts still to come: a
+    // greedy cover by fitting windows that needs more than `cover_slack` extra boxes ends
+    // this branch (the cover is no proof either way; it is a cheap look ahead).
+    if (has_limit_ && knobs.cover_slack >= 0 && int(pieces.size()) < n - 1) {
+      const int left = n - int(pieces.size());
+      std::vector<uint8_t> rest(size_t(cells_), 0);
+      for (int64_t c = 0; c < cells_; ++c) rest[size_t(c)] = label_[size_t(c)] == 0;
+      if (window_cover(std::move(rest), left + knobs.cover_slack) > left + knobs.cover_slack) continue;
+    }
     if (int(pieces.size()) == n - 1) {
       // The last piece is what remains: it must be one piece that fits the printer.
       Piece last;
@@ -80,6 +89,13 @@ bool Extractor::attempt(std::vector<Piece>& pieces) {
     next_candidates(pieces, target_for(n - int(pieces.size())), levels.back());
   }
   return false;
+}
+
+int Extractor::window_cover(std::vector<uint8_t> mask, int at_most) {
+  if (!has_limit_) return 0;
+  const int cover = greedy_window_cover(dims_, std::move(mask), box_, limit_, slack_, at_most);
+  clock_->add(8 * cells_ * (cover + 1));  // a scan of the grid per window, and the last one
+  return cover;
 }
 
 bool Extractor::repair_base(std::vector<Piece>& pieces, std::vector<CellIndex>& base) {
@@ -142,6 +158,16 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
     verify.build_volume_mm = options.build_volume_reach;
   } else {
     verify.build_volume = options.build_volume;
+  }
+  // A volume whose internal voxels a greedy cover needs far more boxes for than there
+  // are parts has no layout the look-ahead would let through: fail now, so that the
+  // automatic count goes on to more parts at once.
+  if (ex.knobs.cover_slack >= 0) {
+    const int at_most = options.parts + ex.knobs.cover_slack;
+    if (const int cover = ex.window_cover(internal, at_most); cover > at_most)
+      return make_error(ErrorCode::NoSolution, "the internal voxels need more than " + std::to_string(at_most) +
+                                                   " boxes of the build volume (a greedy cover); try more parts " +
+                                                   "(--parts), a larger build volume or a finer grid (--resolution)");
   }
   for (int restart = 0; restart <= options.max_restarts && !ex.timed_out(); ++restart) {
     std::vector<detail::Piece> pieces;

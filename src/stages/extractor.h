@@ -58,6 +58,12 @@ struct SearchKnobs {
   // Measured on the ball, 200 mm into 170 mm at resolution 18, 3 parts, 4 s: 1 of 8 seeds
   // found a layout without the repair, 4 of 8 with it.
   double near_excess = 3;
+  // With a build volume, a piece whose remainder a greedy window cover needs more than this
+  // many boxes beyond the parts left is not descended into; negative turns it off.
+  // Table 1, 3 seeds (successes, median search s): off 1/2 16.1, 1/2 16.6, 2/2 21.6 on
+  // Duck, Rabbit, Buddha head; 0: 2/3 4.2, 2/3 4.3, 3/3 9.6; 1: 3/3 2.4, 3/3 4.7, 3/3 3.1;
+  // 2: 2/3 2.8, 3/3 4.9, 3/3 7.6.
+  int cover_slack = 1;
   int64_t repair_cells = 40;
 };
 
@@ -88,6 +94,10 @@ class Extractor {
   bool attempt(std::vector<Piece>& pieces);
 
   SearchKnobs knobs;
+
+  /// With a build volume: how many fitting windows a greedy cover of `mask`'s cells takes
+  /// (greedy_window_cover, at most `at_most` + 1), counted on the search clock; 0 without.
+  int window_cover(std::vector<uint8_t> mask, int at_most);
 
   /// Out of budget: the counted work (deterministic), or the wall clock's safety net.
   bool timed_out() const { return clock_->seconds() - start_ > o_.time_limit_s || wall_capped(); }

@@ -112,6 +112,25 @@ std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const st
   return all;
 }
 
+int greedy_window_cover(const std::array<int, 3>& dims, std::vector<uint8_t> mask, const std::vector<MaterialBox>& boxes,
+                        const std::array<double, 3>& limit, double slack, int at_most) {
+  int windows = 0;
+  while (windows <= at_most) {
+    CellWindow w;
+    bool found = false;
+    visit_fitting_windows(dims, mask, boxes, limit, slack, [&](const CellWindow& v) {
+      if (!found || comes_before(v, w)) w = v;
+      found = true;
+    });
+    if (!found) break;  // nothing left
+    ++windows;
+    for (int z = w.lo[2]; z < w.hi[2]; ++z)
+      for (int y = w.lo[1]; y < w.hi[1]; ++y)
+        for (int x = w.lo[0]; x < w.hi[0]; ++x) mask[size_t((int64_t(z) * dims[1] + y) * dims[0] + x)] = 0;
+  }
+  return windows;
+}
+
 bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits,
                  CellIndex keep) {
   const int64_t cells = layout.cell_count();

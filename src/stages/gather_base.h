@@ -27,6 +27,12 @@ std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const st
                                         const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit,
                                         double slack);
 
+/// A greedy cover of `mask`'s cells by fitting windows, the one with most cells first:
+/// how many windows it takes, stopping at `at_most` + 1. Each window costs a scan of the
+/// grid (the caller counts it).
+int greedy_window_cover(const std::array<int, 3>& dims, std::vector<uint8_t> mask, const std::vector<MaterialBox>& boxes,
+                        const std::array<double, 3>& limit, double slack, int at_most);
+
 struct GatherLimits {
   std::array<double, 3> limit{0, 0, 0};  ///< the build volume, in the boxes' units
   double slack = 0;                       ///< as fits_build_volume's

@@ -131,6 +131,28 @@ TEST(ExtractParts, BudgetExhaustedIsAnHonestError) {
 // point, and a search that succeeds makes the same parts, however loaded the machine is.
 // Both runs here are made once alone and once with every core spinning; a wall-clock
 // budget stops them at a different number of steps.
+TEST(ExtractParts, AVolumeFarTooSmallForTheCountFailsAtOnce) {
+  // 40 parts of at most 2x2x2 voxels cannot hold 512 voxels: the greedy cover needs 64
+  // boxes, more than 40 + 1, so no search runs and the message says what to change.
+  ExtractOptions o;
+  o.parts = 40;
+  o.build_volume = {2, 2, 2};
+  o.time_limit_s = 5;
+  SearchClock clock;
+  o.clock = &clock;
+  auto r = extract_parts({8, 8, 8}, box_domain({8, 8, 8}), o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::NoSolution);
+  EXPECT_NE(r.error().message.find("need more than 41 boxes"), std::string::npos) << r.error().message;
+  EXPECT_LT(clock.seconds(), 0.1);  // 42 windows' scans (0.018 s), not the 5 s budget
+  // With room for every voxel (64 parts, 64 boxes) it searches instead.
+  o.parts = 64;
+  o.time_limit_s = 0.05;
+  auto s = extract_parts({8, 8, 8}, box_domain({8, 8, 8}), o);
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().message.find("boxes of the build volume"), std::string::npos) << s.error().message;
+}
+
 TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
   auto run = [](bool loaded, const std::array<int, 3>& dims, const ExtractOptions& given, SearchClock& clock) {
     std::atomic<bool> stop{false};
@@ -148,9 +170,11 @@ TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
     for (std::thread& t : busy) t.join();
     return r;
   };
-  // Stopped by the budget: 40 parts of at most 2x2x2 voxels cannot fill 512 voxels.
+  // Stopped by the budget: 64 parts of at most 2x2x2 voxels would have to be 64 cubes,
+  // which do not interlock (a greedy window cover of the grid takes exactly 64 boxes, so
+  // the look-ahead lets the search run).
   ExtractOptions o;
-  o.parts = 40;
+  o.parts = 64;
   o.build_volume = {2, 2, 2};
   o.time_limit_s = 0.05;
   SearchClock alone, loaded;

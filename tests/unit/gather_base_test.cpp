@@ -48,6 +48,22 @@ TEST(FittingWindows, BoxesReachingPastTheirVoxelShortenTheWindow) {
   EXPECT_EQ(windows.front().lo[0], 0);
 }
 
+TEST(GreedyWindowCover, ExactCountsOnConstructedMasks) {
+  const std::array<int, 3> dims{4, 4, 4};
+  const std::vector<MaterialBox> boxes = unit_boxes(dims);
+  const std::vector<uint8_t> full(64, 1);
+  EXPECT_EQ(greedy_window_cover(dims, full, boxes, {2, 2, 2}, 0, 100), 8);
+  EXPECT_EQ(greedy_window_cover(dims, full, boxes, {4, 4, 2}, 0, 100), 2);
+  EXPECT_EQ(greedy_window_cover(dims, full, boxes, {4, 4, 4}, 0, 100), 1);
+  // It stops one past at_most.
+  EXPECT_EQ(greedy_window_cover(dims, full, boxes, {2, 2, 2}, 0, 3), 4);
+  // Two opposite corner cells: one window cannot span them, two do.
+  std::vector<uint8_t> corners(64, 0);
+  corners[0] = corners[63] = 1;
+  EXPECT_EQ(greedy_window_cover(dims, corners, boxes, {3, 3, 3}, 0, 100), 2);
+  EXPECT_EQ(greedy_window_cover(dims, std::vector<uint8_t>(64, 0), boxes, {1, 1, 1}, 0, 100), 0);
+}
+
 // Layouts from the search on a cube (4 and 6 parts, 20 seeds each), each
 // with a volume its base misses by one voxel
 // along its longest side while every other part fits: a gathered layout verifies with
