@@ -256,10 +256,10 @@ class Extractor {
   std::vector<uint32_t> stamp_;
   uint32_t stamp_value_ = 0;
   std::vector<CellIndex> parent_;
-  std::vector<int32_t> slot_;
-  std::vector<int8_t> owner_;
+  std::vector<int32_t> slot_;  // expand(): frontier slot of a cell, -1 when none
+  std::vector<int8_t> owner_;  // neighbours_joined(): which search reached a cell
   std::array<std::vector<CellIndex>, 6> join_queue_;  // neighbours_joined(): one search per neighbour
-  std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights  // neighbours_joined(): which search reached a cell  // expand(): frontier slot of a cell, -1 when none
+  std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights
   SearchClock own_clock_;
   SearchClock* clock_;
   double start_ = 0;

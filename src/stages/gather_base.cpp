@@ -98,6 +98,21 @@ bool comes_before(const CellWindow& a, const CellWindow& b) {
   return a.count != b.count ? a.count > b.count : std::tie(a.lo, a.hi) < std::tie(b.lo, b.hi);
 }
 
+/// The first window of fitting_windows' order that `accept` takes, without sorting them
+/// all; false when there is none.
+template <class Accept>
+bool first_fitting_window(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                          const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit, double slack,
+                          Accept&& accept, CellWindow& w) {
+  bool found = false;
+  visit_fitting_windows(dims, mask, boxes, limit, slack, [&](const CellWindow& v) {
+    if (!accept(v)) return;
+    if (!found || comes_before(v, w)) w = v;
+    found = true;
+  });
+  return found;
+}
+
 }  // namespace
 
 std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
@@ -117,12 +132,8 @@ int greedy_window_cover(const std::array<int, 3>& dims, std::vector<uint8_t> mas
   int windows = 0;
   while (windows <= at_most) {
     CellWindow w;
-    bool found = false;
-    visit_fitting_windows(dims, mask, boxes, limit, slack, [&](const CellWindow& v) {
-      if (!found || comes_before(v, w)) w = v;
-      found = true;
-    });
-    if (!found) break;  // nothing left
+    if (!first_fitting_window(dims, mask, boxes, limit, slack, [](const CellWindow&) { return true; }, w))
+      break;  // nothing left
     ++windows;
     for (int z = w.lo[2]; z < w.hi[2]; ++z)
       for (int y = w.lo[1]; y < w.hi[1]; ++y)
@@ -138,12 +149,9 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
   for (int64_t c = 0; c < cells; ++c) in_base[size_t(c)] = layout.labels[size_t(c)] == base;
   // The first of fitting_windows' order (that holds `keep`), without sorting them all.
   CellWindow w;
-  bool found = false;
-  visit_fitting_windows(layout.dims, in_base, boxes, limits.limit, limits.slack, [&](const CellWindow& v) {
-    if (keep >= 0 && !v.contains(layout.dims, keep)) return;
-    if (!found || comes_before(v, w)) w = v;
-    found = true;
-  });
+  const bool found = first_fitting_window(
+      layout.dims, in_base, boxes, limits.limit, limits.slack,
+      [&](const CellWindow& v) { return keep < 0 || v.contains(layout.dims, keep); }, w);
   // The window scan: prefix sums and six axis orders over the grid.
   if (limits.clock) limits.clock->add(7 * cells);
   if (!found) return false;
