@@ -53,6 +53,13 @@ std::string without_advice(const std::string& message) {
   return message.substr(0, cut) + (note != std::string::npos && note > cut ? message.substr(note) : "");
 }
 
+/// The counts tried on one grid, in order: "5, 6, 7, 8, 10".
+std::string tried_counts(const std::vector<PipelineResult::CountTried>& tried) {
+  std::string out;
+  for (const auto& t : tried) out += (out.empty() ? "" : ", ") + std::to_string(t.parts);
+  return out;
+}
+
 /// What a run on one grid leaves for the next: the counts the automatic part count tried
 /// when it found none.
 struct GridLog {
@@ -255,31 +262,55 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   for (int retry = 0;; ++retry) {
     // 7'. Without --parts: the smallest count (from the build volume's lower bound up) for
     //     which every part fits; each count gets a share of the time limit, all of them
-    //     together the time limit.
+    //     together the time limit. The counts climb in growing steps (next_auto_count): a
+    //     tight volume may need three times the lower bound, and one count at a time would
+    //     spend the grid's time before it got there. A count found after a skipped range
+    //     is then bisected down while time is left: the smallest count that works is kept.
     const double started = options.extraction.clock->seconds();
     const auto spent = [&] { return options.extraction.clock->seconds() - started; };
-    for (;;) {
+    const int cap = int(std::min<int64_t>(options.max_auto_parts, domain / 2));
+    auto try_count = [&](int n) {
       PipelineOptions try_n = attempt;
+      try_n.extraction.parts = n;
       const double left = options.extraction.time_limit_s - spent();
       if (options.auto_parts)
         try_n.extraction.time_limit_s = std::min(options.extraction.time_limit_s / kAutoPartsShare, left);
+      const size_t warnings = r.warnings.size();
       Status st = make_parts(r, try_n, done);
-      if (options.auto_parts)
-        r.counts_tried.push_back({attempt.extraction.parts, options.grid.resolution, st ? "ok" : st.error().message});
+      if (!st) r.warnings.resize(warnings);  // a failed count's warnings are not the result's
+      if (options.auto_parts) r.counts_tried.push_back({n, options.grid.resolution, st ? "ok" : st.error().message});
+      return st;
+    };
+    int failed = 0;  // the largest count that failed below the one found (0: none)
+    for (;;) {
+      Status st = try_count(attempt.extraction.parts);
       if (st) break;
-      const int first = options.auto_parts ? r.counts_tried.front().parts : 0;
-      const bool more = options.auto_parts && st.error().code == ErrorCode::NoSolution &&
-                        attempt.extraction.parts < options.max_auto_parts &&
-                        int64_t(attempt.extraction.parts + 1) * 2 <= domain &&
+      const int next = next_auto_count(attempt.extraction.parts, cap);
+      const bool more = options.auto_parts && st.error().code == ErrorCode::NoSolution && next > attempt.extraction.parts &&
                         options.extraction.time_limit_s - spent() > 0.05;
       if (!more && log) log->tried.insert(log->tried.end(), r.counts_tried.begin(), r.counts_tried.end());
       if (!more)
         return options.auto_parts
-                   ? make_error(st.error().code,
-                                st.error().message + " (automatic part count: tried " + std::to_string(first) +
-                                    (first == attempt.extraction.parts ? "" : " to " + std::to_string(attempt.extraction.parts)) + ")")
+                   ? make_error(st.error().code, st.error().message + " (automatic part count: tried " +
+                                                     tried_counts(r.counts_tried) + ")")
                    : st.error();
-      ++attempt.extraction.parts;
+      failed = attempt.extraction.parts;
+      attempt.extraction.parts = next;
+    }
+    // Bisection between the largest count that failed and the one found: what make_parts
+    // set for the count found is kept aside while a smaller count is tried.
+    while (options.auto_parts && failed > 0 && attempt.extraction.parts - failed > 1 &&
+           options.extraction.time_limit_s - spent() > 0.05) {
+      const int mid = (failed + attempt.extraction.parts) / 2;
+      PipelineResult found = r;
+      if (try_count(mid)) {
+        attempt.extraction.parts = mid;
+        continue;
+      }
+      found.counts_tried = std::move(r.counts_tried);
+      found.timings = std::move(r.timings);
+      r = std::move(found);
+      failed = mid;
     }
     if (!options.dump_dir.empty()) {
       Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);
@@ -361,6 +392,12 @@ Status write_outputs(PipelineResult& r, const PipelineOptions& options, const st
 }
 
 }  // namespace
+
+int next_auto_count(int n, int cap) {
+  // From 4: 4, 6, 9, 14, 21, 30. Steps of one (4, 5, 6, ...) spent a grid's time on counts
+  // a third of what a tight volume needs: a failing count costs its whole share.
+  return std::min(std::max(n + 1, (3 * n + 1) / 2), std::max(cap, n));
+}
 
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options) {
   // A lower bound: the parts' boxes must cover the model's, so at least the ratio of the

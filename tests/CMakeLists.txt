@@ -26,6 +26,7 @@ add_executable(interlock_unit_tests
   unit/arrange_plates_test.cpp
   unit/render_preview_test.cpp
   unit/extract_parts_test.cpp
+  unit/part_count_test.cpp
   unit/gather_base_test.cpp
   unit/attach_room_test.cpp
   unit/attach_boundary_test.cpp

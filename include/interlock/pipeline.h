@@ -176,6 +176,9 @@ constexpr double kMaxModelMm = 1e5;
 constexpr double kSmallModelMm = 10;
 /// The automatic part count's first guess (a lower bound from the boxes' volumes).
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options);
+/// The automatic part count's next count after `n` failed: half as many again (at least
+/// one more), never above `cap`; `n` itself when there is no next count.
+int next_auto_count(int n, int cap);
 /// Each count the automatic part count tries gets time_limit / this, and all counts at one
 /// resolution together at most time_limit (divided among the resolutions tried).
 constexpr double kAutoPartsShare = 4;

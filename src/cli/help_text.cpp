@@ -154,10 +154,12 @@ OPTIONS
     --parts N
         Number of parts. 2 to 1000. Default: automatic: the smallest count for which every
         part fits the build volume, tried from a lower bound (the volume of the model's box
-        over the printer's, at least 2) upwards to 30 (or two internal voxels per part),
-        each count with a quarter of its grid's share of --time-limit and all of them
-        within it, then on finer grids (see --resolution); the report lists the counts
-        and grids tried.
+        over the printer's, at least 2) upwards by half as many again each time (4, 6, 9,
+        14, 21, 30) to 30 (or two internal voxels per part); a count found after a skipped
+        range is bisected down while time is left (14 works: 11, then 10 or 12). Each
+        count gets a quarter of its grid's share of --time-limit and all of them fit
+        within it, then finer grids are tried (see --resolution); the report lists the
+        counts and grids tried, in order.
         A model that fits the build volume as it is stays whole: one part, the checked
         model itself (no voxels, no CSG; assembly.json says "whole_model"). Without a
         build volume (--printer none): 6. The parts are made from the internal voxels

@@ -201,9 +201,14 @@ TEST(Cli, AutomaticPartCountIsTheSmallestThatFits) {
   EXPECT_EQ(count["automatic"], true);
   ASSERT_FALSE(count["tried"].empty());
   EXPECT_EQ(count["tried"][0]["parts"], 2);  // ceil(200 / 170) x 1 x 1
-  EXPECT_EQ(count["tried"].back()["outcome"], "ok");
-  EXPECT_EQ(count["tried"].back()["parts"], count["parts"]);
-  for (size_t i = 0; i + 1 < count["tried"].size(); ++i) EXPECT_NE(count["tried"][i]["outcome"], "ok");
+  // The kept count worked; every count tried below it failed.
+  int ok = 0;
+  for (const auto& t : count["tried"]) {
+    if (t["outcome"] == "ok") ok += t["parts"] == count["parts"];
+    const bool below = t["parts"].get<int>() < count["parts"].get<int>();
+    EXPECT_TRUE(!below || t["outcome"] != "ok") << t["parts"];
+  }
+  EXPECT_EQ(ok, 1);
   EXPECT_EQ(j["parts"].size(), count["parts"].get<size_t>());
   EXPECT_EQ(j["options"]["parts"], "auto");
   for (const auto& part : j["parts"])

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "interlock/load_mesh.h"
+#include "interlock/pipeline.h"
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -171,6 +172,56 @@ TEST(SharedModels, AutomaticCountTriesAFinerGridForAThinModel) {
   EXPECT_NE(j["part_count"]["tried"].front()["outcome"], "ok");
   EXPECT_EQ(j["part_count"]["tried"].back()["resolution"], 18);
   EXPECT_EQ(j["part_count"]["tried"].back()["outcome"], "ok");
+  for (const auto& part : j["parts"])
+    for (int a = 0; a < 3; ++a)
+      EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
+}
+
+// A tight volume: the torus at 300 mm into the MINI (170 mm with the margin) needs three
+// to four times the lower bound of 4 parts. The counts climb by half as many again after
+// each failure, and the count found is bisected down: what is kept is the smallest count
+// that worked on its grid, every count tried below it failed, and every part fits.
+TEST(SharedModels, AutomaticCountClimbsAndBisectsInATightVolume) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  test::TempDir d;
+  test::CommandResult r =
+      test::run_interlock({dir + "/models/torus.stl", "--longest", "300", "--printer", "mini", "-o", d.file("out")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(d.file("out/assembly.json"));
+  const auto j = nlohmann::json::parse(in);
+  const auto& tried = j["part_count"]["tried"];
+  const int kept = j["part_count"]["parts"];
+  const int grid = tried.back()["resolution"];
+  EXPECT_EQ(tried.front()["parts"], 4);  // ceil(300/170 x 300/170 x 1)
+  EXPECT_GE(kept, 8);
+  int climbing = 0;  // the last count of the climb on the current grid
+  bool found = false;
+  for (const auto& t : tried) {
+    const int n = t["parts"], res = t["resolution"];
+    const bool ok = t["outcome"] == "ok";
+    if (res != grid) {
+      EXPECT_FALSE(ok) << n << " at " << res;  // a grid that found a count ends the search
+      continue;
+    }
+    if (!found) {
+      // The climb: the lower bound, then each count from the last one.
+      EXPECT_EQ(n, climbing == 0 ? 4 : next_auto_count(climbing, 30)) << n;
+      climbing = n;
+      found = ok;
+      continue;
+    }
+    // The bisection: below the count found so far, above the largest failure.
+    EXPECT_LT(n, climbing) << n;
+    if (ok) climbing = n;
+  }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(kept, climbing);
+  for (const auto& t : tried)
+    if (t["resolution"] == grid && t["parts"].get<int>() < kept) {
+      EXPECT_NE(t["outcome"], "ok") << t["parts"];
+    }
+  ASSERT_EQ(j["parts"].size(), size_t(kept));
   for (const auto& part : j["parts"])
     for (int a = 0; a < 3; ++a)
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);

@@ -1,0 +1,45 @@
+// The automatic part count's schedule: the lower bound from the boxes' volumes and the
+// counts it climbs through after failures, exact on constructed cases.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "interlock/pipeline.h"
+
+namespace interlock {
+namespace {
+
+/// Every count the schedule tries from `first` when each one fails.
+std::vector<int> climb(int first, int cap) {
+  std::vector<int> counts{first};
+  for (int next = next_auto_count(first, cap); next > counts.back(); next = next_auto_count(next, cap))
+    counts.push_back(next);
+  return counts;
+}
+
+TEST(PartCount, CountsClimbByHalfAsManyAgainUpToTheCap) {
+  EXPECT_EQ(climb(4, 30), (std::vector<int>{4, 6, 9, 14, 21, 30}));
+  EXPECT_EQ(climb(2, 30), (std::vector<int>{2, 3, 5, 8, 12, 18, 27, 30}));
+  EXPECT_EQ(climb(5, 30), (std::vector<int>{5, 8, 12, 18, 27, 30}));
+  // The cap (two internal voxels per part, or --parts' automatic maximum) is tried last.
+  EXPECT_EQ(climb(5, 7), (std::vector<int>{5, 7}));
+  EXPECT_EQ(climb(6, 6), (std::vector<int>{6}));
+  // A first count above the cap has no next one.
+  EXPECT_EQ(climb(9, 4), (std::vector<int>{9}));
+}
+
+TEST(PartCount, LowerBoundIsTheRatioOfTheSortedBoxes) {
+  PipelineResult r;
+  PipelineOptions o;
+  o.build_volume_mm = {170, 170, 170};
+  r.input.bbox_mm = {{0, 0, 0}, {300, 200, 100}};
+  EXPECT_EQ(smallest_part_count(r, o), 3);  // 300/170 x 200/170 x 1 = 2.08
+  o.build_volume_mm = {250, 210, 100};      // sorted: 300/250 x 200/210 (1) x 100/100 (1)
+  EXPECT_EQ(smallest_part_count(r, o), 2);
+  r.input.bbox_mm = {{0, 0, 0}, {300, 300, 300}};
+  o.build_volume_mm = {170, 170, 170};
+  EXPECT_EQ(smallest_part_count(r, o), 6);  // 1.765^3 = 5.5
+}
+
+}  // namespace
+}  // namespace interlock
