@@ -433,11 +433,13 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   };
   bool have = false;
   int made = 0;  // sets of parts made (and attached to)
-  // The internal parts leave room for the boundary voxels around them: two voxels per axis
-  // of the build volume, then one, then none when a tight volume leaves no layout (the
-  // attachment still keeps every finished part within the whole volume), or leaves boundary
-  // voxels it cannot place. Without a build volume there is one round. Each round gets its
-  // share of the time limit; the best set of parts over all rounds is kept.
+  // The internal parts leave room for the boundary voxels around them: after the reach
+  // round, no voxel per axis of the build volume, then one, then two when a round leaves no
+  // layout or boundary voxels it cannot place (the attachment keeps every finished part
+  // within the whole volume). The widest boxes come first: where the reach round fails
+  // they found layouts most often (Table 1's Rabbit on 2 of 3 seeds; with two voxels first
+  // it spent two rounds' shares before it got there). Without a build volume there is one
+  // round. Each round gets its share of the time limit; the best set of parts is kept.
   const bool limited = attach.build_volume[0] > 0;
   // First round: each internal voxel brings the boundary voxels nearest to it into its
   // part's box (expected_reach_in_voxels); then the uniform margins.
@@ -453,23 +455,37 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   const int first_round = limited ? -1 : 0;
   const int rounds = limited ? kBoundaryMarginVoxels + 1 : 1;
   // A round whose boxes cannot hold the internal voxels (more cells than parts x box
-  // cells) cannot extract: it is skipped, and every round gets an equal share of the time
-  // the earlier ones left.
+  // cells) cannot extract: it is skipped. The time is shared among the rounds that can
+  // extract at all (check_room_for_parts: a cover of the internal voxels by their boxes
+  // within the count), each an equal share of what the earlier ones left: a round before
+  // others that would fail at once gets their time too (Max Planck's 6 parts in the
+  // default printer come from the round without a margin, the only one with room).
   const int64_t domain = limited ? std::count(reach_domain.begin(), reach_domain.end(), uint8_t(1)) : 0;
   const double rounds_started = extract.clock->seconds();
-  std::optional<Error> last_error;
-  for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
-    const int margin = round < 0 ? 0 : kBoundaryMarginVoxels - round;
-    auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, margin);
-    if (!volume) {
-      if (round <= first_round) return volume.error();
-      continue;  // no room with this margin; the later rounds' smaller margins may have some
-    }
+  auto set_round = [&](int round) -> Result<std::array<int, 3>> {
+    auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, round < 0 ? 0 : round);
+    if (!volume) return volume.error();
     extract.build_volume = volume.value();
     extract.reach = round < 0 ? &reach : nullptr;
+    return volume.value();
+  };
+  std::vector<uint8_t> can_extract(size_t(rounds - first_round), 1);
+  if (limited)
+    for (int round = first_round; round < rounds; ++round)
+      can_extract[size_t(round - first_round)] =
+          set_round(round) && static_cast<bool>(check_room_for_parts(r.grid.dims, internal, extract));
+  std::optional<Error> last_error;
+  for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
+    const int margin = round < 0 ? 0 : round;
+    auto volume = set_round(round);
+    if (!volume) {
+      if (round <= first_round) return volume.error();
+      continue;  // no room with this margin (nor with the later, larger ones)
+    }
     attach.owner = round < 0 ? &owners : nullptr;  // attach as the reach round planned
     const double left = options.extraction.time_limit_s - (extract.clock->seconds() - rounds_started);
-    extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / (rounds - round);
+    const auto shares = std::count(can_extract.begin() + (round - first_round), can_extract.end(), uint8_t(1));
+    extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / double(std::max<int64_t>(shares, 1));
     const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
     if (limited && round >= 0 && round + 1 < rounds && double(domain) > box_cells * extract.parts) continue;
     for (int tries = 1; tries <= kAttachTries; ++tries) {
@@ -477,7 +493,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
         last_error = extracted.error();
-        if (!have && round + 1 < rounds && limited) break;  // a smaller margin next
+        if (!have && round + 1 < rounds && limited) break;  // the next margin
         if (!have) return extracted.error();
         break;  // keep the best set so far: its leftovers say more than "no layout"
       }

@@ -65,4 +65,10 @@ struct ExtractResult {
 Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal,
                                     const ExtractOptions& options);
 
+/// What extract_parts checks before it searches (two internal voxels per part, and a
+/// cover of them by the build volume within parts + 1 boxes), counted on options.clock:
+/// an error here is the one extract_parts would return at once.
+Status check_room_for_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal,
+                            const ExtractOptions& options);
+
 }  // namespace interlock

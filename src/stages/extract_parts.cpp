@@ -94,7 +94,9 @@ bool Extractor::attempt(std::vector<Piece>& pieces) {
 int Extractor::window_cover(std::vector<uint8_t> mask, int at_most) {
   if (!has_limit_) return 0;
   const int cover = greedy_window_cover(dims_, std::move(mask), box_, limit_, slack_, at_most);
-  clock_->add(8 * cells_ * (cover + 1));  // a scan of the grid per window, and the last one
+  // A scan of the grid per window, and the last one: 30-48 ns per cell measured (grids of
+  // 12^3 to 24^3), about half a unit.
+  clock_->add(cells_ / 2 * (cover + 1));
   return cover;
 }
 
@@ -136,13 +138,11 @@ bool Extractor::repair_base(std::vector<Piece>& pieces, std::vector<CellIndex>& 
 }  // namespace detail
 
 
-Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal_cells,
-                                    const ExtractOptions& options) {
-  Stopwatch watch;
-  const int64_t cells = int64_t(dims[0]) * dims[1] * dims[2];
-  // The pieces grow in one face-connected volume; smaller islands of internal voxels are
-  // left out here and attached later like boundary voxels.
-  const std::vector<uint8_t> internal = detail::largest_component(dims, internal_cells);
+namespace {
+
+/// The checks before the search: enough internal voxels for the count, and a look-ahead
+/// cover of them within the parts (and the slack) of the build volume.
+Status room_for_parts(detail::Extractor& ex, const std::vector<uint8_t>& internal, const ExtractOptions& options) {
   const int64_t domain = std::count(internal.begin(), internal.end(), uint8_t(1));
   if (options.parts < 2) return make_error(ErrorCode::InvalidArgument, "--parts must be at least 2");
   if (options.group_size < 3) return make_error(ErrorCode::InvalidArgument, "--group-size must be at least 3");
@@ -150,15 +150,6 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
     return make_error(ErrorCode::NoSolution, std::to_string(domain) + " internal voxels are too few for " +
                                                  std::to_string(options.parts) +
                                                  " parts; use fewer parts or a finer grid (--resolution)");
-  detail::Extractor ex(dims, internal, options);
-  VerifyOptions verify;
-  verify.group_size = options.group_size;
-  if (options.reach && options.build_volume_reach[0] > 0) {
-    verify.material = options.reach;  // the cells' boxes, in voxel units like the limit
-    verify.build_volume_mm = options.build_volume_reach;
-  } else {
-    verify.build_volume = options.build_volume;
-  }
   // A volume whose internal voxels a greedy cover needs far more boxes for than there
   // are parts has no layout the look-ahead would let through: fail now, so that the
   // automatic count goes on to more parts at once.
@@ -168,6 +159,36 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
       return make_error(ErrorCode::NoSolution, "the internal voxels need more than " + std::to_string(at_most) +
                                                    " boxes of the build volume (a greedy cover); try more parts " +
                                                    "(--parts), a larger build volume or a finer grid (--resolution)");
+  }
+  return Ok{};
+}
+
+}  // namespace
+
+Status check_room_for_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal_cells,
+                            const ExtractOptions& options) {
+  const std::vector<uint8_t> internal = detail::largest_component(dims, internal_cells);
+  detail::Extractor ex(dims, internal, options);
+  return room_for_parts(ex, internal, options);
+}
+
+Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal_cells,
+                                    const ExtractOptions& options) {
+  Stopwatch watch;
+  const int64_t cells = int64_t(dims[0]) * dims[1] * dims[2];
+  // The pieces grow in one face-connected volume; smaller islands of internal voxels are
+  // left out here and attached later like boundary voxels.
+  const std::vector<uint8_t> internal = detail::largest_component(dims, internal_cells);
+  const int64_t domain = std::count(internal.begin(), internal.end(), uint8_t(1));
+  detail::Extractor ex(dims, internal, options);
+  if (Status st = room_for_parts(ex, internal, options); !st) return st.error();
+  VerifyOptions verify;
+  verify.group_size = options.group_size;
+  if (options.reach && options.build_volume_reach[0] > 0) {
+    verify.material = options.reach;  // the cells' boxes, in voxel units like the limit
+    verify.build_volume_mm = options.build_volume_reach;
+  } else {
+    verify.build_volume = options.build_volume;
   }
   for (int restart = 0; restart <= options.max_restarts && !ex.timed_out(); ++restart) {
     std::vector<detail::Piece> pieces;

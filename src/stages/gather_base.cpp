@@ -152,8 +152,9 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
   const bool found = first_fitting_window(
       layout.dims, in_base, boxes, limits.limit, limits.slack,
       [&](const CellWindow& v) { return keep < 0 || v.contains(layout.dims, keep); }, w);
-  // The window scan: prefix sums and six axis orders over the grid.
-  if (limits.clock) limits.clock->add(7 * cells);
+  // The window scan: prefix sums and six axis orders over the grid, about half a unit per
+  // cell (as greedy_window_cover's windows).
+  if (limits.clock) limits.clock->add(cells / 2);
   if (!found) return false;
   std::vector<CellIndex> out;
   for (int64_t c = 0; c < cells; ++c)

@@ -144,13 +144,28 @@ TEST(ExtractParts, AVolumeFarTooSmallForTheCountFailsAtOnce) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().code, ErrorCode::NoSolution);
   EXPECT_NE(r.error().message.find("need more than 41 boxes"), std::string::npos) << r.error().message;
-  EXPECT_LT(clock.seconds(), 0.1);  // 42 windows' scans (0.018 s), not the 5 s budget
+  EXPECT_LT(clock.seconds(), 0.01);  // 42 windows' scans (0.001 s), not the 5 s budget
+  // The check the pipeline makes before it shares a count's time among its margin rounds
+  // says the same, and passes where extract_parts searches.
+  const Status tight = check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o);
+  ASSERT_FALSE(tight);
+  EXPECT_EQ(tight.error().message, r.error().message);
   // With room for every voxel (64 parts, 64 boxes) it searches instead.
   o.parts = 64;
   o.time_limit_s = 0.05;
+  EXPECT_TRUE(check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o));
   auto s = extract_parts({8, 8, 8}, box_domain({8, 8, 8}), o);
   ASSERT_FALSE(s);
   EXPECT_EQ(s.error().message.find("boxes of the build volume"), std::string::npos) << s.error().message;
+  o.parts = 300;  // more parts than half the 512 voxels
+  const Status few = check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o);
+  ASSERT_FALSE(few);
+  EXPECT_NE(few.error().message.find("too few for 300 parts"), std::string::npos) << few.error().message;
+  o.build_volume = {4, 4, 4};
+  o.parts = 8;
+  EXPECT_TRUE(check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o));
+  o.parts = 6;  // 8 boxes of 4^3 at least: more than 6 + 1
+  EXPECT_FALSE(check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o));
 }
 
 TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {

@@ -103,7 +103,7 @@ TEST(GatherBase, GatheredBasesFitAndVerify) {
       ++gathered;
       int64_t moved = 0;
       for (size_t c = 0; c < layout.labels.size(); ++c) moved += layout.labels[c] != before.labels[c];
-      EXPECT_GE(clock.units(), 7 * 216 + moved * 216) << "run " << run;
+      EXPECT_GE(clock.units(), 216 / 2 + moved * 216) << "run " << run;
       VerifyOptions v;
       v.build_volume = {int(limit[0]), int(limit[1]), int(limit[2])};
       const VerifyReport report = verify_interlocking(layout, v);
