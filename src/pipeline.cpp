@@ -489,6 +489,9 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
     if (limited && round >= 0 && round + 1 < rounds && double(domain) > box_cells * extract.parts) continue;
     for (int tries = 1; tries <= kAttachTries; ++tries) {
+      // Each set of parts gets the round's whole share, but none starts once the count's
+      // time is spent: eight sets could take the next counts' time too.
+      if (tries > 1 && extract.clock->seconds() - rounds_started >= options.extraction.time_limit_s) break;
       extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
