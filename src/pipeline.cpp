@@ -53,7 +53,7 @@ std::string without_advice(const std::string& message) {
   return message.substr(0, cut) + (note != std::string::npos && note > cut ? message.substr(note) : "");
 }
 
-/// The counts tried on one grid, in order: "5, 6, 7, 8, 10".
+/// The counts tried on one grid, in order: "4, 6, 9, 14, 11, 10".
 std::string tried_counts(const std::vector<PipelineResult::CountTried>& tried) {
   std::string out;
   for (const auto& t : tried) out += (out.empty() ? "" : ", ") + std::to_string(t.parts);
