@@ -1,0 +1,213 @@
+// pipeline_parts.cpp — stages 7-10 of the pipeline: the interlocking parts extracted in
+// margin rounds (each part within the build volume with room for its boundary voxels),
+// the boundary voxels attached (Algorithm 1), seams moved off salient regions, and the
+// independent verifier on the layout the run keeps.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "detail/voxel_components.h"
+#include "interlock/pipeline.h"
+
+namespace interlock {
+
+Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
+  // 7. Interlocking parts from the internal voxels (paper section 5, step 1; Song 2012),
+  //    each within the printer's volume less a margin for the boundary voxels added later;
+  // 8. the boundary voxels attached to them (Algorithm 1). When some cannot be placed, the
+  //    parts are made again with another seed (the paper's remedy), a few times.
+  ExtractOptions extract = options.extraction;
+  SearchClock own_clock;  // a caller outside run_pipeline may give none
+  if (!extract.clock) extract.clock = &own_clock;
+  AttachOptions attach;
+  attach.build_volume = full_build_volume(options.build_volume_mm, r.grid.voxel_size);
+  attach.build_volume_mm = options.build_volume_mm;
+  attach.material = &r.material;
+  std::vector<uint8_t> internal(r.classes.roles.size());
+  for (size_t c = 0; c < internal.size(); ++c) internal[c] = r.classes.roles[c] == CellRole::Internal;
+  // A set of parts that attaches every voxel over normal or strong connections wins at
+  // once; otherwise the best try (fewest left over, then fewest weak) is kept.
+  auto worse = [](const AttachReport& a, const AttachReport& b) {
+    return a.unattached.size() != b.unattached.size() ? a.unattached.size() > b.unattached.size() : a.weak > b.weak;
+  };
+  bool have = false;
+  int made = 0;  // sets of parts made (and attached to)
+  // The internal parts leave room for the boundary voxels around them: after the reach
+  // round, no voxel per axis of the build volume, then one, then two when a round leaves no
+  // layout or boundary voxels it cannot place (the attachment keeps every finished part
+  // within the whole volume). The widest boxes come first: where the reach round fails
+  // they found layouts most often (Table 1's Rabbit on 2 of 3 seeds; with two voxels first
+  // it spent two rounds' shares before it got there). Without a build volume there is one
+  // round. Each round gets its share of the time limit; the best set of parts is kept.
+  const bool limited = attach.build_volume[0] > 0;
+  // First round: each internal voxel brings the boundary voxels nearest to it into its
+  // part's box (expected_reach_in_voxels); then the uniform margins.
+  std::vector<MaterialBox> reach;
+  std::vector<uint8_t> reach_domain;  // the internal voxels the parts are extracted from
+  std::vector<CellIndex> owners;      // which of them each boundary voxel was counted with
+  if (limited) {
+    reach_domain = detail::largest_component(r.grid.dims, internal);
+    reach = expected_reach_in_voxels(r.voxels, r.material, reach_domain);
+    owners = reach_owners(r.voxels, reach_domain);
+    for (int a = 0; a < 3; ++a) extract.build_volume_reach[size_t(a)] = options.build_volume_mm[size_t(a)] / r.grid.voxel_size;
+  }
+  const int first_round = limited ? -1 : 0;
+  const int rounds = limited ? kBoundaryMarginVoxels + 1 : 1;
+  // A round whose boxes cannot hold the internal voxels (more cells than parts x box
+  // cells) cannot extract: it is skipped. The time is shared among the rounds that can
+  // extract at all (check_room_for_parts: a cover of the internal voxels by their boxes
+  // within the count), each an equal share of what the earlier ones left: a round before
+  // others that would fail at once gets their time too (Max Planck's 6 parts in the
+  // default printer come from the round without a margin, the only one with room).
+  const int64_t domain = limited ? std::count(reach_domain.begin(), reach_domain.end(), uint8_t(1)) : 0;
+  const double rounds_started = extract.clock->seconds();
+  auto set_round = [&](int round) -> Result<std::array<int, 3>> {
+    auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, round < 0 ? 0 : round);
+    if (!volume) return volume.error();
+    extract.build_volume = volume.value();
+    extract.reach = round < 0 ? &reach : nullptr;
+    return volume.value();
+  };
+  std::vector<uint8_t> can_extract(size_t(rounds - first_round), 1);
+  if (limited)
+    for (int round = first_round; round < rounds; ++round)
+      can_extract[size_t(round - first_round)] =
+          set_round(round) && static_cast<bool>(check_room_for_parts(r.grid.dims, internal, extract));
+  std::optional<Error> last_error;
+  for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
+    const int margin = round < 0 ? 0 : round;
+    auto volume = set_round(round);
+    if (!volume) {
+      if (round <= first_round) return volume.error();
+      continue;  // no room with this margin (nor with the later, larger ones)
+    }
+    attach.owner = round < 0 ? &owners : nullptr;  // attach as the reach round planned
+    const double left = options.extraction.time_limit_s - (extract.clock->seconds() - rounds_started);
+    const auto shares = std::count(can_extract.begin() + (round - first_round), can_extract.end(), uint8_t(1));
+    extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / double(std::max<int64_t>(shares, 1));
+    const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
+    if (limited && round >= 0 && round + 1 < rounds && double(domain) > box_cells * extract.parts) continue;
+    for (int tries = 1; tries <= kAttachTries; ++tries) {
+      // Each set of parts gets the round's whole share, but none starts once the count's
+      // time is spent: eight sets could take the next counts' time too.
+      if (tries > 1 && extract.clock->seconds() - rounds_started >= options.extraction.time_limit_s) break;
+      extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
+      auto extracted = extract_parts(r.grid.dims, internal, extract);
+      if (!extracted) {
+        last_error = extracted.error();
+        if (!have && round + 1 < rounds && limited) break;  // the next margin
+        if (!have) return extracted.error();
+        break;  // keep the best set so far: its leftovers say more than "no layout"
+      }
+      ExtractResult parts = std::move(extracted.value());
+      const PartLayout initial = parts.layout;
+      AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
+      // A few voxels left for the build volume: their neighbouring parts make room
+      // (make_room_for_unattached), then the attachment goes on with what is left.
+      for (int pass = 0; pass < 3 && limited && !report.ok() && int64_t(report.unattached.size()) <= kRoomVoxels; ++pass) {
+        auto whole_parts = [&](const PartLayout& l) {
+          for (int k = 1; k <= l.part_count; ++k)
+            if (material_pieces(l, r.voxels, PartId(k)) != 1) return false;
+          return true;
+        };
+        const int64_t placed = make_room_for_unattached(parts.layout, report.unattached, r.material, options.build_volume_mm,
+                                                        extract.group_size, kRoomCells, whole_parts);
+        if (placed == 0) break;
+        report.attached += placed;
+        report.room_made += placed;
+        const AttachReport more = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
+        report.attached += more.attached;
+        report.weak += more.weak;
+        report.forced += more.forced;
+        report.by_owner += more.by_owner;
+        report.passes += more.passes;
+        report.rejected.weak_connection += more.rejected.weak_connection;
+        report.rejected.build_volume += more.rejected.build_volume;
+        report.rejected.blocks_earlier += more.rejected.blocks_earlier;
+        report.rejected.blocked_ahead += more.rejected.blocked_ahead;
+        report.unattached = more.unattached;
+      }
+      ++made;
+      if (!have || worse(r.attach, report)) {
+        r.boundary_margin_voxels = margin;
+        r.build_volume_voxels = volume.value();
+        r.parts = std::move(parts);
+        r.initial_layout = initial;
+        r.attach = std::move(report);
+        have = true;
+      }
+      if (r.attach.ok() && r.attach.weak == 0) break;
+    }
+  }
+  // Every round skipped or without a layout (the last one's error returns above only when
+  // it is the round that ran last): no parts to go on with.
+  if (!have)
+    return last_error ? *last_error
+                      : Error{ErrorCode::NoSolution, "no margin round could hold the internal voxels in " +
+                                                         std::to_string(extract.parts) + " parts of the build volume"};
+  r.attach_tries = made;
+  if (r.attach.ok() && r.attach.weak > 0)
+    r.warnings.push_back(std::to_string(r.attach.weak) + " boundary voxels hang on their part by a weak connection " +
+                         "(a face less than 5% inside the model): thin spots after CSG");
+  r.has_parts = true;
+  if (done) done("extract+attach");
+  if (!r.attach.ok()) {
+    const auto q = r.grid.cell_coords(r.attach.unattached.front());
+    return make_error(ErrorCode::NoSolution,
+                      std::to_string(r.attach.unattached.size()) + " boundary voxels could not be attached to any part " +
+                          "after " + std::to_string(r.attach_tries) + " sets of parts (the first at voxel (" +
+                          std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
+                          "); candidate parts were passed over " + std::to_string(r.attach.rejected.build_volume) +
+                          "x for the build volume, " +
+                          std::to_string(r.attach.rejected.blocks_earlier + r.attach.rejected.blocked_ahead) +
+                          "x for blocking, " + std::to_string(r.attach.rejected.weak_connection) +
+                          "x for a weak connection; try fewer parts (--parts), a larger --build-volume, a finer grid (--resolution) or another --seed");
+  }
+
+  // 9. Cutting seams moved off salient regions (paper step 3): verified voxel moves.
+  VerifyOptions verify;
+  verify.group_size = extract.group_size;
+  verify.build_volume = attach.build_volume;
+  verify.build_volume_mm = attach.build_volume_mm;
+  verify.material = &r.material;
+  r.seams = refine_seams(r.parts.layout, r.voxels, r.saliency_graph, verify, options.seams);
+  if (done) done("seams");
+
+  // 10. The independent verifier, on every run: nothing unverified goes further. Blocking
+  //     counts internal contacts only; removal and the build volume all cells.
+  r.verification = verify_interlocking(r.parts.layout, verify);
+  if (!r.verification.ok)
+    return make_error(ErrorCode::Internal, "the part layout failed verification: " +
+                                               r.verification.failures.front().message);
+  // A part whose voxels join only across faces without material would fall apart in CSG.
+  for (int k = 1; k <= r.parts.layout.part_count; ++k)
+    if (const int pieces = material_pieces(r.parts.layout, r.voxels, PartId(k)); pieces != 1)
+      return make_error(ErrorCode::NoSolution, "part " + std::to_string(k) + " is " + std::to_string(pieces) +
+                                                   " pieces of the model joined only by empty voxel faces; try another --seed");
+  if (done) done("verify");
+  return Ok{};
+}
+
+std::array<int, 3> full_build_volume(const std::array<double, 3>& mm, double voxel_size) {
+  std::array<int, 3> v{0, 0, 0};
+  if (mm[0] <= 0 && mm[1] <= 0 && mm[2] <= 0) return v;
+  for (int a = 0; a < 3; ++a) v[size_t(a)] = int(std::floor(mm[size_t(a)] / voxel_size + 1e-9));
+  return v;
+}
+
+Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& mm, double voxel_size, int margin) {
+  std::array<int, 3> v{0, 0, 0};
+  if (mm[0] <= 0 && mm[1] <= 0 && mm[2] <= 0) return v;
+  for (int a = 0; a < 3; ++a) {
+    // Two voxels per axis stay free for the boundary voxels attached around the parts.
+    v[size_t(a)] = int(std::floor(mm[size_t(a)] / voxel_size + 1e-9)) - margin;
+    if (v[size_t(a)] < 1)
+      return make_error(ErrorCode::InvalidArgument,
+                        "the build volume is too small for the voxel size: " + std::to_string(mm[size_t(a)]) +
+                            " mm holds fewer than " + std::to_string(margin + 1) + " voxels of " +
+                            std::to_string(voxel_size) + " mm; use a larger --resolution");
+  }
+  return v;
+}
+
+}  // namespace interlock
