@@ -16,7 +16,8 @@
 // leaves a connected remainder.
 // Search: candidates are ranked by how compact they leave the remainder (new surface, and
 // above all new thin "wire" cells that could never block a later piece); a depth-first
-// search tries the best few per piece and backtracks, restarts draw new keys. The piece
+// search tries the best few per piece and backtracks, restarts draw new keys; two such
+// searches run side by side and the one that finds a layout with less work wins. The piece
 // sizes are then evened out by single-voxel moves between neighbouring parts, each kept
 // only if the verifier still passes. The last part (the base holding the others) may stay
 // larger than the rest.
@@ -34,6 +35,16 @@
 
 namespace interlock {
 
+/// Independent searches run side by side (extract_parts): each has the whole budget and its
+/// own seed; the layout found after the least counted work is kept. A fixed number, not the
+/// machine's cores: the parts are the same on every machine (one core runs them in turn).
+/// Table 1's Duck needed 4 to 22 restarts of one search (3 seeds): a second lane halves the
+/// expected work on two cores.
+constexpr int kSearchLanes = 2;
+/// Lane l's seed (lane 0 has the seed itself): a search with one lane and this seed is that
+/// lane's search.
+uint64_t lane_seed(uint64_t seed, int lane);
+
 struct ExtractOptions {
   int parts = 6;                              ///< n
   int group_size = 3;                         ///< K of the local test (3 = recursive)
@@ -48,6 +59,7 @@ struct ExtractOptions {
   int max_restarts = 5000;                    ///< whole restarts before giving up
   double time_limit_s = 20;                   ///< budget in search seconds (search_clock.h)
   SearchClock* clock = nullptr;               ///< where the work is counted (own clock if null)
+  int lanes = kSearchLanes;                   ///< independent searches side by side (>= 1)
   double beta = 3;                            ///< growth sharpness (P12: 1..6)
   double size_tolerance = 0.15;               ///< a piece may exceed its target by this fraction;
                                               ///< balancing aims at mean * (1 ± this)

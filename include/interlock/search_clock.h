@@ -14,7 +14,8 @@ namespace interlock {
 constexpr double kSearchUnitsPerSecond = 1.0e7;
 
 /// The search also stops when the wall clock passes this multiple of its budget (plus a
-/// second): a safety net on a machine far slower than the reference (then, and only then,
+/// second; extract_parts' lanes share the cores, so there the multiple is this times the
+/// lanes): a safety net on a machine far slower than the reference (then, and only then,
 /// the result may depend on the machine).
 constexpr double kSearchWallCapFactor = 4;
 

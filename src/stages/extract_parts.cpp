@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <numeric>
 #include <string>
 
 #include "detail/voxel_components.h"
+#include "interlock/parallel.h"
 #include "interlock/verify_interlocking.h"
 #include "stages/balance_parts.h"
 #include "stages/extractor.h"
@@ -165,6 +167,10 @@ Status room_for_parts(detail::Extractor& ex, const std::vector<uint8_t>& interna
 
 }  // namespace
 
+uint64_t lane_seed(uint64_t seed, int lane) {
+  return lane == 0 ? seed : seed ^ (0x6c616e6500000000ull + uint64_t(lane) * 0x9e3779b97f4a7c15ull);
+}
+
 Status check_room_for_parts(const std::array<int, 3>& dims, const std::vector<uint8_t>& internal_cells,
                             const ExtractOptions& options) {
   const std::vector<uint8_t> internal = detail::largest_component(dims, internal_cells);
@@ -180,8 +186,15 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
   // left out here and attached later like boundary voxels.
   const std::vector<uint8_t> internal = detail::largest_component(dims, internal_cells);
   const int64_t domain = std::count(internal.begin(), internal.end(), uint8_t(1));
-  detail::Extractor ex(dims, internal, options);
-  if (Status st = room_for_parts(ex, internal, options); !st) return st.error();
+  SearchClock own_clock;
+  SearchClock& clock = options.clock ? *options.clock : own_clock;
+  ExtractOptions checked = options;
+  checked.clock = &clock;
+  const double checks_started = clock.seconds();
+  {
+    detail::Extractor ex(dims, internal, checked);
+    if (Status st = room_for_parts(ex, internal, checked); !st) return st.error();
+  }
   VerifyOptions verify;
   verify.group_size = options.group_size;
   if (options.reach && options.build_volume_reach[0] > 0) {
@@ -190,11 +203,8 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
   } else {
     verify.build_volume = options.build_volume;
   }
-  for (int restart = 0; restart <= options.max_restarts && !ex.timed_out(); ++restart) {
-    std::vector<detail::Piece> pieces;
-    if (!ex.attempt(pieces)) continue;
-    ExtractResult out;
-    PartLayout& layout = out.layout;
+  auto layout_of = [&](const std::vector<detail::Piece>& pieces) {
+    PartLayout layout;
     layout.dims = dims;
     layout.part_count = options.parts;
     layout.labels.assign(size_t(cells), 0);
@@ -204,27 +214,91 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
       for (CellIndex c : pieces[k].cells) layout.labels[size_t(c)] = PartId(k + 1);
       layout.directions[k] = int8_t(pieces[k].dir);
     }
-    // Every result passes the independent verifier before it leaves this stage.
-    if (!verify_interlocking(layout, verify).ok) continue;
+    return layout;
+  };
+  // Independent searches (lanes), each with its own seed and its own counted clock and the
+  // whole budget, side by side on the cores. The layout kept is the one found after the
+  // least counted work (ties to the lower lane), which is the same on any machine, with
+  // any number of cores: a lane stops once another has found a layout with less work (it
+  // could not be kept), and nothing else it does depends on the others. Lane 0 is the
+  // search one lane alone would make.
+  struct Lane {
+    bool found = false;
+    PartLayout layout;
+    int restart = 0;
+    int64_t units = 0;  // counted work at the layout found, or in all
+    double spent = 0;
+    bool wall_capped = false;
+  };
+  std::vector<Lane> lanes(size_t(std::max(1, options.lanes)));
+  const double budget = std::max(0.0, options.time_limit_s - (clock.seconds() - checks_started));
+  std::atomic<double> cutoff{INFINITY};
+  std::mutex cutoff_mutex;
+  parallel_for(lanes.size(), [&](size_t l) {
+    SearchClock lane_clock;
+    ExtractOptions o = options;
+    o.clock = &lane_clock;
+    o.time_limit_s = budget;
+    o.seed = lane_seed(options.seed, int(l));
+    detail::Extractor ex(dims, internal, o);
+    ex.cutoff = &cutoff;
+    Lane& lane = lanes[l];
+    for (int restart = 0; restart <= options.max_restarts && !ex.timed_out(); ++restart) {
+      std::vector<detail::Piece> pieces;
+      if (!ex.attempt(pieces)) continue;
+      PartLayout layout = layout_of(pieces);
+      // Every result passes the independent verifier before it leaves this stage.
+      if (!verify_interlocking(layout, verify).ok) continue;
+      lane.found = true;
+      lane.layout = std::move(layout);
+      lane.restart = restart;
+      break;
+    }
+    lane.units = lane_clock.units();
+    lane.spent = ex.spent();
+    lane.wall_capped = ex.wall_capped();
+    if (lane.found) {
+      std::lock_guard<std::mutex> lock(cutoff_mutex);
+      if (lane.spent < cutoff.load()) cutoff.store(lane.spent);
+    }
+  });
+  const Lane* kept = nullptr;
+  for (const Lane& lane : lanes)
+    if (lane.found && (!kept || lane.units < kept->units)) kept = &lane;
+  if (kept) {
+    // The lanes ran side by side: the run took the kept lane's work.
+    clock.add(kept->units);
+    ExtractResult out;
+    out.layout = kept->layout;
+    PartLayout& layout = out.layout;
     // The search accepts pieces well below their target (SearchKnobs::min_fill); even the
     // sizes out by single voxel moves, each one verified.
-    Rng balance_rng(options.seed ^ 0x62616c616e6365ull);
+    Rng balance_rng(lane_seed(options.seed, int(kept - lanes.data())) ^ 0x62616c616e6365ull);
     const detail::BalanceStats stats = detail::balance_parts(layout, verify, options.size_tolerance, balance_rng,
                                                              std::min<int64_t>(20 * domain + 1000, 4000000 / domain));
     out.balance_moves = stats.moves;
     out.size_ratio = stats.ratio_after;
-    out.restarts = restart;
+    out.restarts = kept->restart;
     out.excluded_cells = std::count(internal_cells.begin(), internal_cells.end(), uint8_t(1)) - domain;
     out.seconds = watch.seconds();
     return out;
   }
+  int64_t units = 0;
+  bool wall_capped = false;
+  double spent = 0;
+  for (const Lane& lane : lanes) {
+    units = std::max(units, lane.units);
+    spent = std::max(spent, lane.spent);
+    wall_capped = wall_capped || lane.wall_capped;
+  }
+  clock.add(units);
   char took[32];
   // The counted seconds, not the wall clock's: the message lands in assembly.json's
   // part-count log, which --reproducible keeps byte-identical.
-  std::snprintf(took, sizeof took, "%.1f", ex.spent());
+  std::snprintf(took, sizeof took, "%.1f", spent);
   return make_error(ErrorCode::NoSolution,
                     "no interlocking layout of " + std::to_string(options.parts) + " parts found in " + took +
-                        " s" + (ex.wall_capped() ? " (stopped by the wall clock: this machine is far slower than the search's budget assumes)" : "") +
+                        " s" + (wall_capped ? " (stopped by the wall clock: this machine is far slower than the search's budget assumes)" : "") +
                         "; try fewer parts (--parts), a finer grid " +
                         "(--resolution), a larger --group-size, or another --seed");
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -94,14 +95,24 @@ class Extractor {
   bool attempt(std::vector<Piece>& pieces);
 
   SearchKnobs knobs;
+  const std::atomic<double>* cutoff = nullptr;
 
   /// With a build volume: how many fitting windows a greedy cover of `mask`'s cells takes
   /// (greedy_window_cover, at most `at_most` + 1), counted on the search clock; 0 without.
   int window_cover(std::vector<uint8_t> mask, int at_most);
 
-  /// Out of budget: the counted work (deterministic), or the wall clock's safety net.
-  bool timed_out() const { return clock_->seconds() - start_ > o_.time_limit_s || wall_capped(); }
-  bool wall_capped() const { return watch_.seconds() > kSearchWallCapFactor * o_.time_limit_s + 1; }
+  /// Out of budget: the counted work (deterministic), or the wall clock's safety net, or
+  /// past `cutoff` (another lane's success, in this lane's counted seconds: this lane can
+  /// no longer be the one that is kept).
+  bool timed_out() const {
+    const double t = spent();
+    return t > o_.time_limit_s || (cutoff && t > cutoff->load(std::memory_order_relaxed)) || wall_capped();
+  }
+  /// The lanes of extract_parts share the cores (on one core they run in turn): the cap
+  /// is per lane.
+  bool wall_capped() const {
+    return watch_.seconds() > kSearchWallCapFactor * std::max(1, o_.lanes) * o_.time_limit_s + 1;
+  }
   /// The counted work spent so far, in search seconds (what messages report: it repeats).
   double spent() const { return clock_->seconds() - start_; }
 

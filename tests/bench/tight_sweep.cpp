@@ -1,6 +1,8 @@
 // tight_sweep.cpp — the part search in a tight build volume: for each part count, how many
 // seeds give a layout (extraction + attachment, make_parts) within the time limit.
 // Usage: interlock_tight_sweep MODEL LONGEST_MM VOLUME_MM RESOLUTION TIME_S SEEDS PARTS...
+// With SWEEP_FULL=1 in the environment: the whole first error, and per boundary voxel left
+// unattached its neighbours (part, role) and the box each neighbouring part would have with it.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -47,7 +49,26 @@ int main(int argc, char** argv) {
       Status st = make_parts(r, o);
       times.push_back(w.seconds());
       if (st) ++ok;
-      else if (first_error.empty()) first_error = st.error().message.substr(0, 90);
+      else if (first_error.empty()) first_error = st.error().message.substr(0, std::getenv("SWEEP_FULL") ? std::string::npos : 90);
+      if (!st && std::getenv("SWEEP_FULL") && r.has_parts) {
+        const PartLayout& l = r.parts.layout;
+        for (CellIndex u : r.attach.unattached) {
+          const auto q = r.grid.cell_coords(u);
+          const MaterialBox& mv = r.material[size_t(u)];
+          std::printf("  left (%d,%d,%d) material %.0fx%.0fx%.0f:", q[0], q[1], q[2], mv.hi.x - mv.lo.x, mv.hi.y - mv.lo.y, mv.hi.z - mv.lo.z);
+          for (int e = 0; e < 6; ++e) {
+            const CellIndex n = l.neighbour(u, e);
+            if (n < 0) continue;
+            const PartId k = l.labels[size_t(n)];
+            MaterialBox b = mv;
+            for (size_t c = 0; c < l.labels.size(); ++c)
+              if (l.labels[c] == k && k != 0) b.add(r.material[c]);
+            std::printf(" [e%d part %d role %d -> %.0fx%.0fx%.0f]", e, int(k), int(r.classes.roles[size_t(n)]), b.hi.x - b.lo.x,
+                        b.hi.y - b.lo.y, b.hi.z - b.lo.z);
+          }
+          std::printf("\n");
+        }
+      }
     }
     std::sort(times.begin(), times.end());
     std::printf("%s %g mm into %g mm, resolution %d, %2d parts: %d/%d in %g s, median %.2f s %s\n", argv[1],

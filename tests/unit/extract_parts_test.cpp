@@ -211,5 +211,44 @@ TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
   EXPECT_GT(alone2.units(), 0);
 }
 
+// Two lanes search side by side; the layout kept is the one found after the least counted
+// work (ties to lane 0), exactly as each lane alone would have found it, and the clock is
+// charged that lane's work (a failure: the longer lane's). Cubes of 6^3 in 16 parts within
+// 4 x 4 x 6 voxels need several restarts on some seeds, so the lanes' work differs.
+TEST(ExtractParts, TwoLanesKeepTheLayoutFoundWithLessWork) {
+  int both = 0, differ = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    ExtractOptions o;
+    o.parts = 16;
+    o.build_volume = {4, 4, 6};
+    o.time_limit_s = 0.3;
+    o.seed = seed;
+    auto run = [&](int lanes, uint64_t s, SearchClock& clock) {
+      ExtractOptions x = o;
+      x.lanes = lanes;
+      x.seed = s;
+      x.clock = &clock;
+      return extract_parts({6, 6, 6}, box_domain({6, 6, 6}), x);
+    };
+    SearchClock c0, c1, c2;
+    auto a = run(1, seed, c0), b = run(1, lane_seed(seed, 1), c1), two = run(2, seed, c2);
+    if (!a && !b) {
+      ASSERT_FALSE(two) << "seed " << seed;
+      EXPECT_EQ(c2.units(), std::max(c0.units(), c1.units())) << "seed " << seed;
+      continue;
+    }
+    ASSERT_TRUE(two) << "seed " << seed;
+    const bool lane0 = a && (!b || c0.units() <= c1.units());
+    const auto& kept = lane0 ? a.value() : b.value();
+    EXPECT_EQ(two.value().layout.labels, kept.layout.labels) << "seed " << seed;
+    EXPECT_EQ(two.value().layout.directions, kept.layout.directions) << "seed " << seed;
+    EXPECT_EQ(c2.units(), lane0 ? c0.units() : c1.units()) << "seed " << seed;
+    both += a && b;
+    differ += bool(a) != bool(b) || (a && b && a.value().layout.labels != b.value().layout.labels);
+  }
+  EXPECT_GT(both, 0);    // the rule was tested where both lanes found a layout
+  EXPECT_GT(differ, 0);  // and the lanes' searches are not the same search
+}
+
 }  // namespace
 }  // namespace interlock
