@@ -17,7 +17,21 @@ constexpr double kSearchUnitsPerSecond = 1.0e7;
 /// second; extract_parts' lanes share the cores, so there the multiple is this times the
 /// lanes): a safety net on a machine far slower than the reference (then, and only then,
 /// the result may depend on the machine).
+/// Sanitizer builds run the same counted work 3-10x slower: there the net is wider, so
+/// that it never decides a test's result (ASan with two lanes beside busy cores once
+/// stopped a 0.05 s search after 1.4 s of wall time).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define INTERLOCK_SANITIZED_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define INTERLOCK_SANITIZED_BUILD 1
+#endif
+#endif
+#ifdef INTERLOCK_SANITIZED_BUILD
+constexpr double kSearchWallCapFactor = 20;
+#else
 constexpr double kSearchWallCapFactor = 4;
+#endif
 
 class SearchClock {
  public:

@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
       else if (first_error.empty()) first_error = st.error().message.substr(0, std::getenv("SWEEP_FULL") ? std::string::npos : 90);
       if (!st && std::getenv("SWEEP_FULL") && r.has_parts) {
         const PartLayout& l = r.parts.layout;
+        std::printf("  internal voxels %lld, outside the largest component %lld, boundary %lld, unattached %zu\n",
+                    (long long)r.classes.internal, (long long)r.parts.excluded_cells, (long long)r.classes.boundary,
+                    r.attach.unattached.size());
         for (CellIndex u : r.attach.unattached) {
           const auto q = r.grid.cell_coords(u);
           const MaterialBox& mv = r.material[size_t(u)];
