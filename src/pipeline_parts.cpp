@@ -153,8 +153,16 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   if (done) done("extract+attach");
   if (!r.attach.ok()) {
     const auto q = r.grid.cell_coords(r.attach.unattached.front());
+    // Internal voxels outside the largest connected region (where the parts are made) are
+    // attached like boundary voxels: on a thin model most of the leftovers can be those.
+    int64_t internal_left = 0;
+    for (CellIndex c : r.attach.unattached) internal_left += r.classes.roles[size_t(c)] == CellRole::Internal;
+    const std::string what =
+        internal_left == 0 ? " boundary voxels"
+                           : " voxels (" + std::to_string(internal_left) + " of them internal voxels outside the largest " +
+                                 "connected region of internal voxels, where the parts are made: a finer --resolution may join them)";
     return make_error(ErrorCode::NoSolution,
-                      std::to_string(r.attach.unattached.size()) + " boundary voxels could not be attached to any part " +
+                      std::to_string(r.attach.unattached.size()) + what + " could not be attached to any part " +
                           "after " + std::to_string(r.attach_tries) + " sets of parts (the first at voxel (" +
                           std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
                           "); candidate parts were passed over " + std::to_string(r.attach.rejected.build_volume) +
