@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
+#include <atomic>
 #include <numeric>
 #include <string>
 
@@ -257,10 +257,9 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
     lane.units = lane_clock.units();
     lane.spent = ex.spent();
     lane.wall_capped = ex.wall_capped();
-    if (lane.found) {
-      std::lock_guard<std::mutex> lock(cutoff_mutex);
-      if (lane.spent < cutoff.load()) cutoff.store(lane.spent);
-    }
+    if (lane.found)  // the cutoff is the least work any lane found a layout with
+      for (double now = cutoff.load(); lane.spent < now && !cutoff.compare_exchange_weak(now, lane.spent);) {
+      }
   });
   const Lane* kept = nullptr;
   for (const Lane& lane : lanes)

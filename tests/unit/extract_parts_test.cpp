@@ -216,7 +216,7 @@ TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
 // charged that lane's work (a failure: the longer lane's). Cubes of 6^3 in 16 parts within
 // 4 x 4 x 6 voxels need several restarts on some seeds, so the lanes' work differs.
 TEST(ExtractParts, TwoLanesKeepTheLayoutFoundWithLessWork) {
-  int both = 0, differ = 0;
+  int both = 0, differ = 0, lane1_kept = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
     ExtractOptions o;
     o.parts = 16;
@@ -244,10 +244,12 @@ TEST(ExtractParts, TwoLanesKeepTheLayoutFoundWithLessWork) {
     EXPECT_EQ(two.value().layout.directions, kept.layout.directions) << "seed " << seed;
     EXPECT_EQ(c2.units(), lane0 ? c0.units() : c1.units()) << "seed " << seed;
     both += a && b;
+    lane1_kept += !lane0;
     differ += bool(a) != bool(b) || (a && b && a.value().layout.labels != b.value().layout.labels);
   }
   EXPECT_GT(both, 0);    // the rule was tested where both lanes found a layout
   EXPECT_GT(differ, 0);  // and the lanes' searches are not the same search
+  EXPECT_GT(lane1_kept, 0);  // lane 1 won somewhere: "always lane 0" would fail here
 }
 
 }  // namespace
