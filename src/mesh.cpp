@@ -31,6 +31,15 @@ void renumber_by_first_use(TriMesh& mesh) {
   mesh.vertices = std::move(vertices);
 }
 
+double surface_area(const TriMesh& mesh) {
+  double twice = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 a = mesh.vertices[static_cast<size_t>(t[0])];
+    twice += norm(cross(mesh.vertices[static_cast<size_t>(t[1])] - a, mesh.vertices[static_cast<size_t>(t[2])] - a));
+  }
+  return twice / 2.0;
+}
+
 double signed_volume(const TriMesh& mesh) {
   // Relative to the first vertex to keep the sum well conditioned far from the origin.
   if (mesh.vertices.empty()) return 0;

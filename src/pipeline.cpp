@@ -64,10 +64,16 @@ std::string tried_counts(const std::vector<PipelineResult::CountTried>& tried) {
 /// when it found none.
 struct GridLog {
   std::vector<PipelineResult::CountTried> tried;
+  double longest_mm = 0, volume_mm3 = 0, area_mm2 = 0;  ///< the loaded model's (for the thin-wall grid)
 };
 Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
                                          GridLog* log = nullptr);
 Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done);
+}
+
+int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2) {
+  if (!(longest_mm > 0 && volume_mm3 > 0 && area_mm2 > 0)) return 0;
+  return int(std::ceil(longest_mm / (volume_mm3 / area_mm2) - 1e-9));
 }
 
 Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCallback& on_stage) {
@@ -85,13 +91,21 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
   std::string why;
   const size_t grids = std::size(kAutoResolutionFactors);
   const double started = search_clock.seconds();
-  for (size_t g = 0; g < grids; ++g) {
+  int last_resolution = 0;
+  for (size_t g = 0; g <= grids; ++g) {
     PipelineOptions o = options;
-    o.grid.resolution = int(std::lround(options.grid.resolution * kAutoResolutionFactors[g]));
+    if (g < grids) {
+      o.grid.resolution = int(std::lround(options.grid.resolution * kAutoResolutionFactors[g]));
+    } else {
+      // The thin-wall grid, when finer than the last: it gets all the time left.
+      o.grid.resolution = thin_wall_resolution(log.longest_mm, log.volume_mm3, log.area_mm2);
+      if (o.grid.resolution <= last_resolution) break;
+    }
+    last_resolution = o.grid.resolution;
     // Each grid gets an equal share of the time left: a grid that ends early (too few
     // internal voxels for any count, say) hands its time on to the finer ones.
     const double left = options.extraction.time_limit_s - (search_clock.seconds() - started);
-    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s) / double(grids - g);
+    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s) / double(std::max<size_t>(grids - g, 1));
     auto r = run_pipeline_once(o, on_stage, &log);
     if (r) return r;  // its counts_tried has the coarser grids' counts first
     // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
@@ -132,6 +146,12 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   // 1. Load and check the input (closed, oriented, no self-intersections; mm).
   INTERLOCK_TRY(LoadedMesh loaded, load_mesh(options.input, options.load));
   r.input = loaded.report;
+  if (log) {
+    const Vec3 s = r.input.bbox_mm.size();
+    log->longest_mm = std::max({s.x, s.y, s.z});
+    log->volume_mm3 = r.input.volume_mm3;
+    log->area_mm2 = surface_area(loaded.mesh);
+  }
   // A size no printer has: a unit or scale mistake (float32 STL coordinates lose the
   // geometry far beyond 100 m; below 1 mm no voxel holds a clearance).
   {
@@ -220,6 +240,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   r.classes = classify_voxels(deformed.grid, options.classify);
   r.after_deformation.internal = r.classes.internal;
   r.after_deformation.boundary = r.classes.boundary;
+  r.after_deformation.bridges = r.classes.bridges;
   for (const ShapeEdge& e : r.classes.shape_graph) ++r.shape_edges[int(e.strength)];
   r.model = std::move(deformed.mesh);
   r.voxels = std::move(deformed.grid);

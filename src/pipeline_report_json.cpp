@@ -15,6 +15,7 @@ nlohmann::ordered_json counts(const VoxelCounts& c, bool classified) {
   if (classified) {
     j["internal"] = c.internal;
     j["boundary"] = c.boundary;
+    j["bridges"] = c.bridges;
   }
   return j;
 }

@@ -3,6 +3,11 @@
 // Internal: every Full voxel, and every Partial voxel with (i) volume >= internal_min_volume,
 //           (ii) no face whose contact area is tiny, i.e. in (0, tiny_contact], and (iii) at
 //           least one Full face neighbour.
+//           Also every bridge: a Partial voxel (iv) at least bridge_min_volume full, with no
+//           tiny contact face, whose strong faces touch internal voxels of two regions that
+//           are not otherwise face-connected (a wall running diagonally through the grid: its
+//           internal voxels step corner to corner, and without bridges each stretch would be
+//           its own region, too small for the parts).
 // Boundary: every other non-empty voxel.
 // Shape connection graph: one edge per boundary voxel and non-empty face neighbour, with the
 //           contact area of the shared face; strength none / weak / normal / strong for
@@ -24,6 +29,10 @@ struct ClassifyOptions {
   double internal_min_volume = 0.6;
   /// (ii): the paper's "weak" connection bound; a face this thin cannot carry blocking force.
   double tiny_contact = 0.05;
+  /// (iv): half a voxel: a bridge carries the blocking between two regions, so it must be
+  /// solid enough to be a link of the part, but it sits where the wall steps diagonally and
+  /// is rarely as full as (i) asks.
+  double bridge_min_volume = 0.5;
 };
 
 enum class CellRole : uint8_t { Outside = 0, Internal = 1, Boundary = 2 };
@@ -46,6 +55,7 @@ struct ShapeEdge {
 struct VoxelClasses {
   std::vector<CellRole> roles;  ///< per cell
   int64_t full = 0, internal = 0, boundary = 0;
+  int64_t bridges = 0;  ///< boundary-class voxels made internal to join regions (counted in internal)
   std::vector<ShapeEdge> shape_graph;  ///< each unordered pair once, ordered by (a, dir)
 };
 

@@ -38,6 +38,9 @@ Box3 bounding_box(const std::vector<Vec3>& points);
 /// mesh, so the writers take the numbering as it comes.
 void renumber_by_first_use(TriMesh& mesh);
 
+/// Total area of the triangles.
+double surface_area(const TriMesh& mesh);
+
 /// Signed volume by the divergence theorem (positive for an outward-oriented closed mesh).
 double signed_volume(const TriMesh& mesh);
 

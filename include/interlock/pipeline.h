@@ -71,6 +71,7 @@ struct StageTime {
 struct VoxelCounts {
   int64_t total = 0, full = 0, partial = 0, tiny = 0, disconnected = 0;
   int64_t internal = 0, boundary = 0;  ///< only after classification
+  int64_t bridges = 0;                 ///< of the internal: voxels that join internal regions
 };
 
 struct PipelineResult {
@@ -190,6 +191,13 @@ constexpr double kAutoPartsShare = 4;
 constexpr double kDefaultTimeLimitS = 60;
 /// The automatic grid: the resolution given (12 by default) times these.
 constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
+/// After those, one grid for a thin-walled model: voxels as long as the model's volume over
+/// its surface area (half a slab's thickness, a quarter of a square bar's width), when that
+/// is finer than the last grid above. fixed_top at 300 mm (a ring 10 x 25 mm in section, 300
+/// mm across) has 0-7 internal voxels up to resolution 24; V/A = 5.0 mm gives resolution 60,
+/// where the ring has 2,500 internal voxels. A chunky model never gets there (a ball's V/A
+/// is a sixth of its diameter: resolution 6).
+int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2);
 /// Times the parts are made again when their CSG results fail the checks.
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.

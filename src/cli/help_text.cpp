@@ -73,7 +73,9 @@ OPTIONS
         model for which no layout is found at 12 (no part count, with the automatic
         count) is tried again at 18 and 24 (a thin model has too few internal voxels at
         12), each grid with an equal share of what is left of --time-limit (a grid
-        that ends early hands its time on).
+        that ends early hands its time on); then, for a thin-walled model, once more
+        with voxels as long as its volume over its surface area (half the thickness of
+        a plate), when that grid is finer, with all the time left.
 
     --voxel-size MM
         Use this voxel edge length in mm instead of --resolution.

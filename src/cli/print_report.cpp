@@ -64,8 +64,9 @@ void print_voxel_stages(std::ostream& out, const PipelineResult& r) {
       << " rounds; max displacement " << fixed(d.max_displacement_mm, 4) << " mm (" << fixed(d.max_displacement_voxels)
       << " voxel); " << d.faces_remeshed << " faces remeshed\n";
   const VoxelCounts& a = r.after_deformation;
-  out << "voxels       " << a.total << " voxels: " << a.full << " full, " << a.internal << " internal, " << a.boundary
-      << " boundary; " << a.tiny << " tiny, " << a.disconnected << " disconnected\n";
+  out << "voxels       " << a.total << " voxels: " << a.full << " full, " << a.internal << " internal";
+  if (a.bridges) out << " (" << a.bridges << " of them bridges between internal regions)";
+  out << ", " << a.boundary << " boundary; " << a.tiny << " tiny, " << a.disconnected << " disconnected\n";
   out << "shape graph  " << r.shape_edges[3] << " strong, " << r.shape_edges[2] << " normal, " << r.shape_edges[1]
       << " weak, " << r.shape_edges[0] << " none\n";
   out << "saliency     eps " << fixed(r.saliency.epsilon_mm, 4) << " mm on " << r.saliency.evaluated_vertices

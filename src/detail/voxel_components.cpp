@@ -31,15 +31,14 @@ int label_components(const std::vector<uint8_t>& solid, int n, std::vector<int32
   return count;
 }
 
-/// The largest face-connected component of `mask` (ties: the first found).
-std::vector<uint8_t> largest_component(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask) {
+std::vector<int32_t> label_regions(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask) {
   const int64_t cells = int64_t(dims[0]) * dims[1] * dims[2];
   std::vector<int32_t> comp(size_t(cells), -1);
-  std::vector<int64_t> sizes;
   std::vector<CellIndex> queue;
+  int32_t count = 0;
   for (int64_t c0 = 0; c0 < cells; ++c0) {
     if (!mask[size_t(c0)] || comp[size_t(c0)] >= 0) continue;
-    const int32_t id = int32_t(sizes.size());
+    const int32_t id = count++;
     queue.assign(1, CellIndex(c0));
     comp[size_t(c0)] = id;
     for (size_t h = 0; h < queue.size(); ++h) {
@@ -56,15 +55,25 @@ std::vector<uint8_t> largest_component(const std::array<int, 3>& dims, const std
         }
       }
     }
-    sizes.push_back(int64_t(queue.size()));
   }
-  std::vector<uint8_t> out(size_t(cells), 0);
-  if (sizes.empty()) return out;
-  const int32_t best = int32_t(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-  for (int64_t c = 0; c < cells; ++c) out[size_t(c)] = comp[size_t(c)] == best;
-  return out;
+  return comp;
 }
 
+/// The largest face-connected component of `mask` (ties: the first found).
+std::vector<uint8_t> largest_component(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask) {
+  const std::vector<int32_t> comp = label_regions(dims, mask);
+  std::vector<int64_t> sizes;
+  for (int32_t id : comp)
+    if (id >= 0) {
+      if (size_t(id) >= sizes.size()) sizes.resize(size_t(id) + 1, 0);
+      ++sizes[size_t(id)];
+    }
+  std::vector<uint8_t> out(comp.size(), 0);
+  if (sizes.empty()) return out;
+  const int32_t best = int32_t(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (size_t c = 0; c < comp.size(); ++c) out[c] = comp[c] == best;
+  return out;
+}
 
 std::vector<float> accessibility(const std::array<int, 3>& dims, const std::vector<uint8_t>& cells) {
   const int64_t n = int64_t(dims[0]) * dims[1] * dims[2];

@@ -13,6 +13,10 @@ namespace interlock::detail {
 /// label[p] = -1 for non-solid points, else 0..count-1 in order of first point. Returns count.
 int label_components(const std::vector<uint8_t>& solid, int n, std::vector<int32_t>& label);
 
+/// The face-connected component of every `mask` cell over a grid: 0, 1, ... in order of
+/// each component's first cell; -1 outside the mask.
+std::vector<int32_t> label_regions(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask);
+
 /// The largest face-connected component of `mask` over a grid (ties: the first found).
 std::vector<uint8_t> largest_component(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "detail/voxel_components.h"
+
 namespace interlock {
 
 Connection connection_of(float contact) {
@@ -20,6 +22,49 @@ const char* connection_name(Connection c) {
   }
   return "none";
 }
+
+namespace {
+
+/// Boundary voxels that join internal regions which otherwise meet only along an edge (a
+/// wall running diagonally through the grid steps from cell to cell, its internal cells
+/// touching corner to corner): a voxel at least `bridge_min_volume` full, with no tiny
+/// contact face, whose strong faces (contact > 0.25) touch internal voxels of two or more
+/// different regions. All are found against the regions as first classified, then made
+/// internal together, so the result does not depend on the order of the cells.
+int64_t bridge_internal_regions(const VoxelGrid& grid, const ClassifyOptions& options, std::vector<CellRole>& roles) {
+  const GridSpec& spec = grid.spec;
+  std::vector<uint8_t> internal(roles.size());
+  for (size_t c = 0; c < roles.size(); ++c) internal[c] = roles[c] == CellRole::Internal;
+  const std::vector<int32_t> region = detail::label_regions(spec.dims, internal);
+  std::vector<CellIndex> bridges;
+  const auto& d = spec.dims;
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x) {
+        const CellIndex c = spec.cell_index(x, y, z);
+        const VoxelShape& v = grid.cells[size_t(c)];
+        if (roles[size_t(c)] != CellRole::Boundary || v.undesired() || v.volume < options.bridge_min_volume) continue;
+        int32_t first = -1;
+        bool two = false, thin_face = false;
+        for (int dir = 0; dir < 6; ++dir) {
+          const float a = v.contact[size_t(dir)];
+          if (a > 0 && a <= options.tiny_contact) thin_face = true;
+          int n[3] = {x, y, z};
+          n[axis_of(dir)] += sign_of(dir);
+          if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= d[0] || n[1] >= d[1] || n[2] >= d[2]) continue;
+          const CellIndex nc = spec.cell_index(n[0], n[1], n[2]);
+          if (!internal[size_t(nc)] || connection_of(face_contact(grid, c, dir, nc)) != Connection::Strong) continue;
+          const int32_t r = region[size_t(nc)];
+          if (first < 0) first = r;
+          else if (r != first) two = true;
+        }
+        if (two && !thin_face) bridges.push_back(c);
+      }
+  for (CellIndex c : bridges) roles[size_t(c)] = CellRole::Internal;
+  return int64_t(bridges.size());
+}
+
+}  // namespace
 
 VoxelClasses classify_voxels(const VoxelGrid& grid, const ClassifyOptions& options) {
   const GridSpec& spec = grid.spec;
@@ -54,6 +99,9 @@ VoxelClasses classify_voxels(const VoxelGrid& grid, const ClassifyOptions& optio
         out.internal += internal;
         out.boundary += !internal;
       }
+  out.bridges = bridge_internal_regions(grid, options, out.roles);
+  out.internal += out.bridges;
+  out.boundary -= out.bridges;
   for (int z = 0; z < d[2]; ++z)
     for (int y = 0; y < d[1]; ++y)
       for (int x = 0; x < d[0]; ++x) {

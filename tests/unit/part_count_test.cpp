@@ -1,5 +1,5 @@
-// The automatic part count's schedule: the lower bound from the boxes' volumes and the
-// counts it climbs through after failures, exact on constructed cases.
+// The automatic part count's schedule: the lower bound from the boxes' volumes, the
+// counts it climbs through after failures and the thin-wall grid, exact on constructed cases.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -39,6 +39,19 @@ TEST(PartCount, LowerBoundIsTheRatioOfTheSortedBoxes) {
   r.input.bbox_mm = {{0, 0, 0}, {300, 300, 300}};
   o.build_volume_mm = {170, 170, 170};
   EXPECT_EQ(smallest_part_count(r, o), 6);  // 1.765^3 = 5.5
+}
+
+TEST(PartCount, ThinWallGridHasVoxelsOfVolumeOverArea) {
+  // A 300 x 300 x 10 mm plate: V = 900,000, A = 2 x 90,000 + 4 x 300 x 10 = 192,000:
+  // V/A = 4.6875 mm (half its thickness), 64 voxels along 300 mm.
+  EXPECT_EQ(thin_wall_resolution(300, 900000, 192000), 64);
+  // A cube of 100 mm: V/A = 100/6: 6 voxels (never finer than the ladder's 24).
+  EXPECT_EQ(thin_wall_resolution(100, 1e6, 6e4), 6);
+  // Exactly 60 stays 60 (no rounding up past an integer ratio).
+  EXPECT_EQ(thin_wall_resolution(300, 500, 100), 60);
+  // No volume or area: no grid.
+  EXPECT_EQ(thin_wall_resolution(300, 0, 100), 0);
+  EXPECT_EQ(thin_wall_resolution(300, 100, 0), 0);
 }
 
 }  // namespace
