@@ -45,6 +45,15 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   std::vector<MaterialBox> reach;
   std::vector<uint8_t> reach_domain;  // the internal voxels the parts are extracted from
   std::vector<CellIndex> owners;      // which of them each boundary voxel was counted with
+  // The material the parts are not made from, attached afterwards: no piece may sweep
+  // over some of it that the attachment then could not place.
+  std::vector<uint8_t> attached_later(internal.size(), 0);
+  {
+    const std::vector<uint8_t> domain_cells = detail::largest_component(r.grid.dims, internal);
+    for (size_t c = 0; c < internal.size(); ++c)
+      attached_later[c] = r.classes.roles[c] != CellRole::Outside && !domain_cells[c];
+  }
+  extract.attached_later = &attached_later;
   if (limited) {
     reach_domain = detail::largest_component(r.grid.dims, internal);
     reach = expected_reach_in_voxels(r.voxels, r.material, reach_domain);

@@ -55,6 +55,12 @@ struct ExtractOptions {
   /// A part fits when the union of its cells' boxes does (material_boxes.h).
   const std::vector<MaterialBox>* reach = nullptr;
   std::array<double, 3> build_volume_reach{0, 0, 0};
+  /// Per cell: material the parts are not made from (boundary voxels, internal voxels of
+  /// the smaller regions), attached to them afterwards. When given, no piece leaves along a
+  /// direction whose sweep holds such a cell it cannot take along: one that no path
+  /// through its sweep joins to it or to an earlier piece (a lug beyond a bolt hole; the
+  /// attachment could give it only to this piece or an earlier one, which it does not touch).
+  const std::vector<uint8_t>* attached_later = nullptr;
   uint64_t seed = 1;
   int max_restarts = 5000;                    ///< whole restarts before giving up
   double time_limit_s = 20;                   ///< budget in search seconds (search_clock.h)

@@ -233,7 +233,6 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
   std::vector<Lane> lanes(size_t(std::max(1, options.lanes)));
   const double budget = std::max(0.0, options.time_limit_s - (clock.seconds() - checks_started));
   std::atomic<double> cutoff{INFINITY};
-  std::mutex cutoff_mutex;
   parallel_for(lanes.size(), [&](size_t l) {
     SearchClock lane_clock;
     ExtractOptions o = options;

@@ -66,6 +66,9 @@ struct SearchKnobs {
   // 2: 2/3 2.8, 3/3 4.9, 3/3 7.6.
   int cover_slack = 1;
   int64_t repair_cells = 40;
+  // Score per attached-later cell the piece's sweep strands (Extractor::stranded_cells):
+  // the attachment could not place it, so such a candidate comes after the others.
+  double strand_weight = 30;
 };
 
 class Extractor {
@@ -238,6 +241,11 @@ class Extractor {
   bool local_test(const std::vector<Piece>& pieces, const std::vector<CellIndex>& piece,
                   const std::vector<uint8_t>& in_piece) const;
 
+  /// The cells of o_.attached_later that the piece sweeps over leaving along d and that no
+  /// path through the sweep's such cells joins to the piece or to an earlier piece
+  /// (ExtractOptions::attached_later); 0 without them.
+  int64_t stranded_cells(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece, int d);
+
   /// Whether the piece is one face-connected set.
   bool piece_connected(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece);
 
@@ -269,6 +277,7 @@ class Extractor {
   std::vector<CellIndex> parent_;
   std::vector<int32_t> slot_;  // expand(): frontier slot of a cell, -1 when none
   std::vector<int8_t> owner_;  // neighbours_joined(): which search reached a cell
+  std::vector<uint8_t> swept_;  // stranded_cells(): 1 in the sweep, 2 joined
   std::array<std::vector<CellIndex>, 6> join_queue_;  // neighbours_joined(): one search per neighbour
   std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights
   SearchClock own_clock_;

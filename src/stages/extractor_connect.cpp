@@ -207,6 +207,50 @@ bool Extractor::absorb_cut_off(std::vector<CellIndex>& piece, std::vector<uint8_
   return false;
 }
 
+int64_t Extractor::stranded_cells(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece, int d) {
+  const std::vector<uint8_t>* later = o_.attached_later;
+  if (!later || later->size() != size_t(cells_) || d < 0) return 0;
+  swept_.resize(size_t(cells_), 0);
+  // The sweep: every cell ahead of a piece cell along d up to the next piece cell (ahead of
+  // the rear-most cell of each column), walked once per column run.
+  std::vector<CellIndex> sweep;
+  int64_t steps = 0;
+  for (CellIndex c : piece)
+    for (CellIndex q = step(c, d); q >= 0 && !in_piece[size_t(q)]; q = step(q, d)) {
+      ++steps;
+      if ((*later)[size_t(q)] && !swept_[size_t(q)]) {
+        swept_[size_t(q)] = 1;
+        sweep.push_back(q);
+      }
+    }
+  // Joined: next to the piece or an earlier piece, or to a joined sweep cell.
+  std::vector<CellIndex> queue;
+  for (CellIndex q : sweep)
+    for (int e = 0; e < 6; ++e) {
+      const CellIndex w = step(q, e);
+      if (w >= 0 && (in_piece[size_t(w)] || label_[size_t(w)] > 0)) {
+        swept_[size_t(q)] = 2;
+        queue.push_back(q);
+        break;
+      }
+    }
+  for (size_t h = 0; h < queue.size(); ++h)
+    for (int e = 0; e < 6; ++e) {
+      const CellIndex w = step(queue[h], e);
+      if (w >= 0 && swept_[size_t(w)] == 1) {
+        swept_[size_t(w)] = 2;
+        queue.push_back(w);
+      }
+    }
+  int64_t stranded = 0;
+  for (CellIndex q : sweep) {
+    stranded += swept_[size_t(q)] == 1;
+    swept_[size_t(q)] = 0;
+  }
+  clock_->add(steps + 6 * int64_t(sweep.size()));
+  return stranded;
+}
+
 bool Extractor::piece_connected(const std::vector<CellIndex>& piece, const std::vector<uint8_t>& in_piece) {
   return reach(piece.front(), [&](CellIndex q) { return bool(in_piece[size_t(q)]); }) == int64_t(piece.size());
 }

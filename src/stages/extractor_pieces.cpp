@@ -88,6 +88,9 @@ void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
     for (int e = 0; e < 6 && blocked_all; ++e)
       if (e != d1) blocked_all = remainder_contact(piece, in_piece, e) >= 0;
     if (!blocked_all) continue;
+    // A key whose sweep strands attached-later material is no key: only the key could
+    // take that material, and it does not touch it.
+    if (stranded_cells(piece, in_piece, d1) > 0) continue;
     const double sc = score(piece, in_piece, box_excess(in_piece));
     out.push_back({{std::move(piece), d1}, sc});
   }
@@ -214,7 +217,8 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
         // so little that repair_base can gather it).
         const double excess = box_excess(in_piece);
         if (last_cut && excess > knobs.near_excess) return;
-        const double sc = score(piece, in_piece, excess) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target));
+        const double sc = score(piece, in_piece, excess) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target)) +
+                          knobs.strand_weight * double(stranded_cells(piece, in_piece, d));
         if (sc < best) {
           best = sc;
           best_piece = piece;

@@ -76,6 +76,80 @@ TEST(ExtractParts, Ring) {
 }
 
 // No part may span the cube in two directions at once.
+/// The cells of attached-later material that part k's sweep (along its direction) holds
+/// and that no path through such sweep cells joins to part k or an earlier part.
+int64_t stranded_cells(const PartLayout& l, const std::vector<uint8_t>& later) {
+  const std::array<int, 3>& d = l.dims;
+  auto step = [&](CellIndex c, int dir) -> CellIndex {
+    int q[3] = {c % d[0], (c / d[0]) % d[1], c / (d[0] * d[1])};
+    q[dir >> 1] += (dir & 1) ? -1 : 1;
+    if (q[dir >> 1] < 0 || q[dir >> 1] >= d[size_t(dir >> 1)]) return -1;
+    return l.index(q[0], q[1], q[2]);
+  };
+  int64_t stranded = 0;
+  for (int k = 1; k < l.part_count; ++k) {
+    const int dir = l.directions[size_t(k - 1)];
+    std::vector<uint8_t> sweep(l.labels.size(), 0);
+    for (CellIndex c = 0; c < CellIndex(l.labels.size()); ++c)
+      if (l.labels[size_t(c)] == k)
+        for (CellIndex q = step(c, dir); q >= 0 && l.labels[size_t(q)] != k; q = step(q, dir))
+          if (later[size_t(q)]) sweep[size_t(q)] = 1;
+    std::vector<CellIndex> queue;
+    for (CellIndex c = 0; c < CellIndex(sweep.size()); ++c)
+      for (int e = 0; e < 6 && sweep[size_t(c)] == 1; ++e) {
+        const CellIndex w = step(c, e);
+        if (w >= 0 && l.labels[size_t(w)] > 0 && l.labels[size_t(w)] <= k) {
+          sweep[size_t(c)] = 2;
+          queue.push_back(c);
+        }
+      }
+    for (size_t h = 0; h < queue.size(); ++h)
+      for (int e = 0; e < 6; ++e) {
+        const CellIndex w = step(queue[h], e);
+        if (w >= 0 && sweep[size_t(w)] == 1) {
+          sweep[size_t(w)] = 2;
+          queue.push_back(w);
+        }
+      }
+    stranded += std::count(sweep.begin(), sweep.end(), uint8_t(1));
+  }
+  return stranded;
+}
+
+TEST(ExtractParts, NoPieceSweepsOverMaterialItCannotTakeAlong) {
+  // A 6 x 3 x 3 bar with a plate of attached-later material beyond a one-voxel gap at each
+  // end in x (lugs beyond bolt holes): a piece leaving along x would sweep over a plate
+  // that touches no piece, so the attachment could not place it. y and z remain.
+  const std::array<int, 3> dims{10, 5, 5};
+  std::vector<uint8_t> domain(size_t(10 * 5 * 5), 0), later(domain.size(), 0);
+  auto at = [&](int x, int y, int z) { return size_t((z * 5 + y) * 10 + x); };
+  for (int z = 1; z <= 3; ++z)
+    for (int y = 1; y <= 3; ++y) {
+      for (int x = 2; x <= 7; ++x) domain[at(x, y, z)] = 1;
+      later[at(0, y, z)] = later[at(9, y, z)] = 1;
+    }
+  int with_strands = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    ExtractOptions o;
+    o.parts = 3;
+    o.seed = seed;
+    o.time_limit_s = 600;
+    auto free = extract_parts(dims, domain, o);
+    ASSERT_TRUE(free) << "seed " << seed << ": " << free.error().message;
+    with_strands += stranded_cells(free.value().layout, later) > 0;
+    o.attached_later = &later;
+    auto r = extract_parts(dims, domain, o);
+    ASSERT_TRUE(r) << "seed " << seed << ": " << r.error().message;
+    const PartLayout& l = r.value().layout;
+    EXPECT_EQ(stranded_cells(l, later), 0) << "seed " << seed;
+    for (int k = 1; k < l.part_count; ++k) EXPECT_NE(l.directions[size_t(k - 1)] >> 1, 0) << "seed " << seed << " part " << k;
+    VerifyOptions v;
+    EXPECT_TRUE(verify_interlocking(l, v).ok) << "seed " << seed;
+  }
+  // Without the material the search does leave along x: the test has something to catch.
+  EXPECT_GT(with_strands, 0);
+}
+
 TEST(ExtractParts, BuildVolumeIsRespected) { expect_extracts({6, 6, 6}, box_domain({6, 6, 6}), 8, 4, 5, {5, 6, 6}); }
 
 // Balanced: all parts but the last (the base that holds the others) within the tolerance
