@@ -43,21 +43,19 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // First round: each internal voxel brings the boundary voxels nearest to it into its
   // part's box (expected_reach_in_voxels); then the uniform margins.
   std::vector<MaterialBox> reach;
-  std::vector<uint8_t> reach_domain;  // the internal voxels the parts are extracted from
-  std::vector<CellIndex> owners;      // which of them each boundary voxel was counted with
-  // The material the parts are not made from, attached afterwards: no piece may sweep
-  // over some of it that the attachment then could not place.
+  // The internal voxels the parts are extracted from (extract_parts' domain).
+  const std::vector<uint8_t> domain_cells = detail::largest_component(r.grid.dims, internal);
+  std::vector<CellIndex> owners;  // which of them each boundary voxel was counted with
+  // The material the parts are not made from, attached afterwards (boundary voxels,
+  // internal voxels of the smaller regions): a key may not sweep over some of it that the
+  // attachment then could not place, and other pieces that would are tried last.
   std::vector<uint8_t> attached_later(internal.size(), 0);
-  {
-    const std::vector<uint8_t> domain_cells = detail::largest_component(r.grid.dims, internal);
-    for (size_t c = 0; c < internal.size(); ++c)
-      attached_later[c] = r.classes.roles[c] != CellRole::Outside && !domain_cells[c];
-  }
+  for (size_t c = 0; c < internal.size(); ++c)
+    attached_later[c] = r.classes.roles[c] != CellRole::Outside && !domain_cells[c];
   extract.attached_later = &attached_later;
   if (limited) {
-    reach_domain = detail::largest_component(r.grid.dims, internal);
-    reach = expected_reach_in_voxels(r.voxels, r.material, reach_domain);
-    owners = reach_owners(r.voxels, reach_domain);
+    reach = expected_reach_in_voxels(r.voxels, r.material, domain_cells);
+    owners = reach_owners(r.voxels, domain_cells);
     for (int a = 0; a < 3; ++a) extract.build_volume_reach[size_t(a)] = options.build_volume_mm[size_t(a)] / r.grid.voxel_size;
   }
   const int first_round = limited ? -1 : 0;
@@ -68,7 +66,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // within the count), each an equal share of what the earlier ones left: a round before
   // others that would fail at once gets their time too (Max Planck's 6 parts in the
   // default printer come from the round without a margin, the only one with room).
-  const int64_t domain = limited ? std::count(reach_domain.begin(), reach_domain.end(), uint8_t(1)) : 0;
+  const int64_t domain = limited ? std::count(domain_cells.begin(), domain_cells.end(), uint8_t(1)) : 0;
   const double rounds_started = extract.clock->seconds();
   auto set_round = [&](int round) -> Result<std::array<int, 3>> {
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, round < 0 ? 0 : round);

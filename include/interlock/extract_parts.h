@@ -56,15 +56,21 @@ struct ExtractOptions {
   const std::vector<MaterialBox>* reach = nullptr;
   std::array<double, 3> build_volume_reach{0, 0, 0};
   /// Per cell: material the parts are not made from (boundary voxels, internal voxels of
-  /// the smaller regions), attached to them afterwards. When given, no piece leaves along a
-  /// direction whose sweep holds such a cell it cannot take along: one that no path
-  /// through its sweep joins to it or to an earlier piece (a lug beyond a bolt hole; the
-  /// attachment could give it only to this piece or an earlier one, which it does not touch).
+  /// the smaller regions), attached to them afterwards. When given, a piece whose sweep
+  /// holds such a cell it cannot take along (one that no path through its sweep joins to it
+  /// or to an earlier piece: a lug beyond a bolt hole; the attachment could give it only to
+  /// this piece or an earlier one, which it does not touch) is never a key, and any other
+  /// such piece is tried after those that strand nothing (SearchKnobs::strand_weight per
+  /// stranded cell on its score).
   const std::vector<uint8_t>* attached_later = nullptr;
   uint64_t seed = 1;
   int max_restarts = 5000;                    ///< whole restarts before giving up
   double time_limit_s = 20;                   ///< budget in search seconds (search_clock.h)
   SearchClock* clock = nullptr;               ///< where the work is counted (own clock if null)
+  /// The wall clock's safety net (search_clock.h): the search also stops after this many
+  /// times its budget per lane, plus a second, of wall time. 0 = no net (tests that compare
+  /// runs under outside load: the counted budget alone stops them).
+  double wall_cap_factor = kSearchWallCapFactor;
   int lanes = kSearchLanes;                   ///< independent searches side by side (>= 1)
   double beta = 3;                            ///< growth sharpness (P12: 1..6)
   double size_tolerance = 0.15;               ///< a piece may exceed its target by this fraction;

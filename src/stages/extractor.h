@@ -114,7 +114,8 @@ class Extractor {
   /// The lanes of extract_parts share the cores (on one core they run in turn): the cap
   /// is per lane.
   bool wall_capped() const {
-    return watch_.seconds() > kSearchWallCapFactor * std::max(1, o_.lanes) * o_.time_limit_s + 1;
+    return o_.wall_cap_factor > 0 &&
+           watch_.seconds() > o_.wall_cap_factor * std::max(1, o_.lanes) * o_.time_limit_s + 1;
   }
   /// The counted work spent so far, in search seconds (what messages report: it repeats).
   double spent() const { return clock_->seconds() - start_; }

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "interlock/extract_parts.h"
+#include "interlock/timer.h"
 #include "interlock/verify_interlocking.h"
 #include "support/fixtures.h"
 
@@ -201,10 +202,6 @@ TEST(ExtractParts, BudgetExhaustedIsAnHonestError) {
   EXPECT_NE(r.error().message.find("--group-size"), std::string::npos);
 }
 
-// The budget is counted work, not the wall clock: a search stopped by it stops at the same
-// point, and a search that succeeds makes the same parts, however loaded the machine is.
-// Both runs here are made once alone and once with every core spinning; a wall-clock
-// budget stops them at a different number of steps.
 TEST(ExtractParts, AVolumeFarTooSmallForTheCountFailsAtOnce) {
   // 40 parts of at most 2x2x2 voxels cannot hold 512 voxels: the greedy cover needs 64
   // boxes, more than 40 + 1, so no search runs and the message says what to change.
@@ -242,6 +239,13 @@ TEST(ExtractParts, AVolumeFarTooSmallForTheCountFailsAtOnce) {
   EXPECT_FALSE(check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o));
 }
 
+// The budget is counted work, not the wall clock: a search stopped by it stops at the same
+// point, and a search that succeeds makes the same parts, however loaded the machine is.
+// Both runs here are made once alone and once with every core spinning; a wall-clock
+// budget stops them at a different number of steps.
+// The wall clock's safety net is off here (wall_cap_factor 0): it is the one thing that
+// may depend on the machine, and a sanitizer build beside another job on the same cores
+// once hit it in the loaded half.
 TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
   auto run = [](bool loaded, const std::array<int, 3>& dims, const ExtractOptions& given, SearchClock& clock) {
     std::atomic<bool> stop{false};
@@ -254,6 +258,7 @@ TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
         });
     ExtractOptions o = given;
     o.clock = &clock;
+    o.wall_cap_factor = 0;
     auto r = extract_parts(dims, box_domain(dims), o);
     stop = true;
     for (std::thread& t : busy) t.join();
@@ -283,6 +288,25 @@ TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
   EXPECT_EQ(c.value().layout.labels, d.value().layout.labels);
   EXPECT_EQ(alone2.units(), loaded2.units());
   EXPECT_GT(alone2.units(), 0);
+}
+
+// The safety net itself: a search that its counted budget would let run for 1000 search
+// seconds stops after about a second of wall time when the net's factor is tiny, and says
+// why (the net's floor is one second, so this takes about that).
+TEST(ExtractParts, TheWallClockNetStopsASearchFarOverItsBudget) {
+  ExtractOptions o;
+  o.parts = 64;  // 64 cubes of 2x2x2 voxels do not interlock: the search never succeeds
+  o.build_volume = {2, 2, 2};
+  o.time_limit_s = 1000;
+  o.wall_cap_factor = 1e-9;
+  SearchClock clock;
+  o.clock = &clock;
+  Stopwatch watch;
+  auto r = extract_parts({8, 8, 8}, box_domain({8, 8, 8}), o);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("stopped by the wall clock"), std::string::npos) << r.error().message;
+  EXPECT_LT(watch.seconds(), 60.0);
+  EXPECT_LT(clock.seconds(), o.time_limit_s);
 }
 
 // Two lanes search side by side; the layout kept is the one found after the least counted
