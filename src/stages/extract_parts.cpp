@@ -93,13 +93,23 @@ bool Extractor::attempt(std::vector<Piece>& pieces) {
   return false;
 }
 
-int Extractor::window_cover(std::vector<uint8_t> mask, int at_most) {
+int Extractor::window_cover(std::vector<uint8_t> mask, int at_most, bool with_slabs) {
   if (!has_limit_) return 0;
+  // With slabs: the slab cover first (the octants of a ball), then the greedy one (the
+  // largest windows first: ragged shapes); the better of the two.
+  int slabs = at_most + 1;
+  if (with_slabs) {
+    slabs = guillotine_window_cover(dims_, mask, box_, limit_, slack_);
+    // 70-80 ns per grid cell measured (BM_WindowCover, balls of 12^3 to 24^3 cells, beside
+    // another build): about a unit.
+    clock_->add(cells_);
+    if (slabs <= at_most) return slabs;
+  }
   const int cover = greedy_window_cover(dims_, std::move(mask), box_, limit_, slack_, at_most);
   // A scan of the grid per window, and the last one: 30-48 ns per cell measured (grids of
   // 12^3 to 24^3), about half a unit.
   clock_->add(cells_ / 2 * (cover + 1));
-  return cover;
+  return std::min(cover, slabs);
 }
 
 bool Extractor::repair_base(std::vector<Piece>& pieces, std::vector<CellIndex>& base) {
@@ -157,9 +167,9 @@ Status room_for_parts(detail::Extractor& ex, const std::vector<uint8_t>& interna
   // automatic count goes on to more parts at once.
   if (ex.knobs.cover_slack >= 0) {
     const int at_most = options.parts + ex.knobs.cover_slack;
-    if (const int cover = ex.window_cover(internal, at_most); cover > at_most)
+    if (const int cover = ex.window_cover(internal, at_most, true); cover > at_most)
       return make_error(ErrorCode::NoSolution, "the internal voxels need more than " + std::to_string(at_most) +
-                                                   " boxes of the build volume (a greedy cover); try more parts " +
+                                                   " boxes of the build volume (a greedy or a slab cover); try more parts " +
                                                    "(--parts), a larger build volume or a finer grid (--resolution)");
   }
   return Ok{};

@@ -102,7 +102,11 @@ class Extractor {
 
   /// With a build volume: how many fitting windows a greedy cover of `mask`'s cells takes
   /// (greedy_window_cover, at most `at_most` + 1), counted on the search clock; 0 without.
-  int window_cover(std::vector<uint8_t> mask, int at_most);
+  /// `with_slabs`: the fewer of that and a slab cover (guillotine_window_cover). The check
+  /// before the search uses both (a ball's octants); the look-ahead inside it the greedy
+  /// cover alone: its stricter count steers the search (with both, the 300 mm MINI batch
+  /// lost Duck's 12 parts at resolution 12 and ended at 20 on a finer grid).
+  int window_cover(std::vector<uint8_t> mask, int at_most, bool with_slabs = false);
 
   /// Out of budget: the counted work (deterministic), or the wall clock's safety net, or
   /// past `cutoff` (another lane's success, in this lane's counted seconds: this lane can

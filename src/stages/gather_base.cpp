@@ -142,6 +142,95 @@ int greedy_window_cover(const std::array<int, 3>& dims, std::vector<uint8_t> mas
   return windows;
 }
 
+namespace {
+
+/// A cell of guillotine_window_cover's mask: its coordinates and its box's extent per axis.
+struct SlabCell {
+  std::array<int, 3> q;
+  std::array<double, 3> lo, hi;  // lo > hi: an empty box
+};
+
+/// guillotine_window_cover's cut of the cells idx[begin, end) along axes[level] and deeper:
+/// how many windows. Reorders that range of idx (a counting sort per level, in place).
+int guillotine_split(const std::array<int, 3>& dims, const std::vector<SlabCell>& cells, std::vector<int32_t>& idx,
+                     std::vector<int32_t>& scratch, size_t begin, size_t end, const std::array<int, 3>& axes,
+                     const std::array<double, 3>& width, int level) {
+  if (begin == end) return 0;
+  if (level == 3) return 1;
+  const size_t a = size_t(axes[size_t(level)]);
+  const double w = width[a];
+  // The cells in slab order (a counting sort along a), and each slab's extent along a.
+  const size_t n = size_t(dims[a]);
+  std::vector<size_t> start(n + 1, 0);
+  std::vector<double> lo(n, INFINITY), hi(n, -INFINITY);
+  for (size_t i = begin; i < end; ++i) {
+    const SlabCell& c = cells[size_t(idx[i])];
+    const size_t q = size_t(c.q[a]);
+    ++start[q + 1];
+    if (c.lo[a] > c.hi[a]) continue;
+    lo[q] = std::min(lo[q], c.lo[a]);
+    hi[q] = std::max(hi[q], c.hi[a]);
+  }
+  start[0] = begin;
+  for (size_t q = 0; q < n; ++q) start[q + 1] += start[q];
+  {
+    std::vector<size_t> next(start.begin(), start.end() - 1);
+    for (size_t i = begin; i < end; ++i) scratch[next[size_t(cells[size_t(idx[i])].q[a])]++] = idx[i];
+    std::copy(scratch.begin() + std::ptrdiff_t(begin), scratch.begin() + std::ptrdiff_t(end),
+              idx.begin() + std::ptrdiff_t(begin));
+  }
+  constexpr int kNone = 1 << 28;  // a slab too wide by itself: no cover
+  int windows = 0;
+  size_t group = 0;  // the open group's first slab
+  double glo = INFINITY, ghi = -INFINITY;
+  auto close = [&](size_t end_slab) {
+    windows += guillotine_split(dims, cells, idx, scratch, start[group], start[end_slab], axes, width, level + 1);
+  };
+  for (size_t q = 0; q < n; ++q) {
+    if (start[q + 1] == start[q]) continue;
+    const double l = std::min(glo, lo[q]), h = std::max(ghi, hi[q]);
+    if (l < INFINITY && h - l > w) {
+      close(q);
+      group = q;
+      glo = lo[q], ghi = hi[q];
+      if (glo < INFINITY && ghi - glo > w) return kNone;
+    } else {
+      glo = l, ghi = h;
+    }
+  }
+  close(n);
+  return std::min(windows, kNone);
+}
+
+}  // namespace
+
+int guillotine_window_cover(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                            const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit, double slack) {
+  std::vector<SlabCell> cells;
+  for (size_t c = 0; c < mask.size(); ++c) {
+    if (!mask[c]) continue;
+    const MaterialBox& b = boxes[c];
+    SlabCell s{{coord(dims, CellIndex(c), 0), coord(dims, CellIndex(c), 1), coord(dims, CellIndex(c), 2)},
+               {b.lo.x, b.lo.y, b.lo.z},
+               {b.hi.x, b.hi.y, b.hi.z}};
+    if (b.empty()) s.lo = {1, 1, 1}, s.hi = {0, 0, 0};
+    cells.push_back(s);
+  }
+  if (cells.empty()) return 0;
+  std::vector<int32_t> idx(cells.size()), scratch(cells.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = int32_t(i);
+  int best = 1 << 28;
+  std::array<double, 3> lie = limit;  // which limit lies along x, y, z: each distinct order once
+  std::sort(lie.begin(), lie.end());
+  do {
+    const std::array<double, 3> width{lie[0] - slack, lie[1] - slack, lie[2] - slack};
+    std::array<int, 3> axes{0, 1, 2};  // the order of the cuts
+    do best = std::min(best, guillotine_split(dims, cells, idx, scratch, 0, idx.size(), axes, width, 0));
+    while (std::next_permutation(axes.begin(), axes.end()));
+  } while (std::next_permutation(lie.begin(), lie.end()));
+  return best;
+}
+
 bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>& boxes, const GatherLimits& limits,
                  CellIndex keep) {
   const int64_t cells = layout.cell_count();

@@ -33,6 +33,16 @@ std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const st
 int greedy_window_cover(const std::array<int, 3>& dims, std::vector<uint8_t> mask, const std::vector<MaterialBox>& boxes,
                         const std::array<double, 3>& limit, double slack, int at_most);
 
+/// A guillotine cover of `mask`'s cells by fitting windows: slabs along a first axis, each
+/// as long as its cells' boxes allow (greedy from the low end: the fewest slabs in one
+/// dimension), each slab cut the same way along a second axis, each of those along the
+/// third; the fewest windows over the six axis orders and the six ways the limits may lie.
+/// Where the greedy cover's largest windows leave ragged remains (a ball: the greedy cover
+/// takes more than 9 boxes where the eight octants fit), this finds the slab split. About
+/// 70 ns per grid cell for all axis orders (BM_WindowCover).
+int guillotine_window_cover(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                            const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit, double slack);
+
 struct GatherLimits {
   std::array<double, 3> limit{0, 0, 0};  ///< the build volume, in the boxes' units
   double slack = 0;                       ///< as fits_build_volume's

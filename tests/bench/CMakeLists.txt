@@ -14,6 +14,7 @@ interlock_bench_tool(interlock_table2 table2.cpp)
 add_executable(interlock_bench voxelize_bench.cpp interlock_bench.cpp)
 target_link_libraries(interlock_bench PRIVATE interlock_core benchmark::benchmark)
 target_compile_definitions(interlock_bench PRIVATE INTERLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(interlock_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)  # stages' window covers
 interlock_target_flags(interlock_bench)
 
 interlock_bench_tool(interlock_extract_sweep extract_sweep.cpp)

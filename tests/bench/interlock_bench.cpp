@@ -9,6 +9,7 @@
 #include "interlock/pipeline.h"
 #include "interlock/verify_interlocking.h"
 #include "paper_models.h"
+#include "stages/gather_base.h"
 
 namespace {
 
@@ -31,6 +32,47 @@ void BM_Verify(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Verify)->Unit(benchmark::kMillisecond);
+
+// The look-ahead's window covers (extractor window_cover) on a ball of voxels in a grid of
+// side N, boxes of 0.55 N voxels (a ball into octant-sized boxes): ns per grid cell is the
+// clock's charge for them.
+std::vector<uint8_t> ball(int n) {
+  std::vector<uint8_t> m(size_t(n) * n * n, 0);
+  const double c = 0.5 * n, r2 = 0.25 * n * n;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        m[size_t((z * n + y) * n + x)] = (x + 0.5 - c) * (x + 0.5 - c) + (y + 0.5 - c) * (y + 0.5 - c) + (z + 0.5 - c) * (z + 0.5 - c) <= r2;
+  return m;
+}
+std::vector<MaterialBox> unit_boxes(int n) {
+  std::vector<MaterialBox> b(size_t(n) * n * n);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        MaterialBox& m = b[size_t((z * n + y) * n + x)];
+        m.add(Vec3{double(x), double(y), double(z)});
+        m.add(Vec3{x + 1.0, y + 1.0, z + 1.0});
+      }
+  return b;
+}
+void BM_WindowCover(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const bool slabs = state.range(1) != 0;
+  const std::vector<uint8_t> mask = ball(n);
+  const std::vector<MaterialBox> boxes = unit_boxes(n);
+  const double w = 0.55 * n;
+  int cover = 0;
+  for (auto _ : state) {
+    cover = slabs ? detail::guillotine_window_cover({n, n, n}, mask, boxes, {w, w, w}, 1e-3)
+                  : detail::greedy_window_cover({n, n, n}, mask, boxes, {w, w, w}, 1e-3, 20);
+    benchmark::DoNotOptimize(cover);
+  }
+  state.counters["windows"] = cover;
+  state.counters["ns_per_cell"] =
+      benchmark::Counter(double(n) * n * n * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_WindowCover)->ArgsProduct({{12, 18, 24}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 void BM_ExtractCube(benchmark::State& state) {
   const int side = int(state.range(0)), parts = int(state.range(1));

@@ -8,6 +8,7 @@
 #include "interlock/extract_parts.h"
 #include "interlock/timer.h"
 #include "interlock/verify_interlocking.h"
+#include "stages/gather_base.h"
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -237,6 +238,31 @@ TEST(ExtractParts, AVolumeFarTooSmallForTheCountFailsAtOnce) {
   EXPECT_TRUE(check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o));
   o.parts = 6;  // 8 boxes of 4^3 at least: more than 6 + 1
   EXPECT_FALSE(check_room_for_parts({8, 8, 8}, box_domain({8, 8, 8}), o));
+}
+
+// A ball of 12 voxels across into boxes of 6: the eight octants fit, but the greedy cover
+// (the largest window first) needs more than 9 boxes. The check before the search takes
+// the slab cover too, so 8 parts are searched for instead of refused.
+TEST(ExtractParts, TheCheckBeforeTheSearchSeesTheOctantsOfABall) {
+  const int n = 12;
+  std::vector<uint8_t> ball(size_t(n * n * n), 0);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        ball[size_t((z * n + y) * n + x)] = (x - 5.5) * (x - 5.5) + (y - 5.5) * (y - 5.5) + (z - 5.5) * (z - 5.5) <= 36;
+  std::vector<MaterialBox> boxes;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) boxes.push_back({Vec3{double(x), double(y), double(z)}, Vec3{x + 1.0, y + 1.0, z + 1.0}});
+  ASSERT_GT(detail::greedy_window_cover({n, n, n}, ball, boxes, {6, 6, 6}, 0, 100), 9);
+  ExtractOptions o;
+  o.parts = 8;
+  o.build_volume = {6, 6, 6};
+  EXPECT_TRUE(check_room_for_parts({n, n, n}, ball, o));
+  o.parts = 6;  // fewer than the octants: 8 boxes > 6 + 1
+  const Status few = check_room_for_parts({n, n, n}, ball, o);
+  ASSERT_FALSE(few);
+  EXPECT_NE(few.error().message.find("need more than 7 boxes"), std::string::npos) << few.error().message;
 }
 
 // The budget is counted work, not the wall clock: a search stopped by it stops at the same

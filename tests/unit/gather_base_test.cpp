@@ -64,6 +64,39 @@ TEST(GreedyWindowCover, ExactCountsOnConstructedMasks) {
   EXPECT_EQ(greedy_window_cover(dims, std::vector<uint8_t>(64, 0), boxes, {1, 1, 1}, 0, 100), 0);
 }
 
+// The slab cover: exact counts on the same masks, the limits lying along any axis, a cell
+// too wide for any window, and a ball, where the greedy cover's largest windows leave ragged
+// remains but the eight octants fit.
+TEST(GuillotineWindowCover, ExactCountsAndTheOctantsOfABall) {
+  const std::array<int, 3> dims{4, 4, 4};
+  std::vector<MaterialBox> boxes = unit_boxes(dims);
+  const std::vector<uint8_t> full(64, 1);
+  EXPECT_EQ(guillotine_window_cover(dims, full, boxes, {2, 2, 2}, 0), 8);
+  EXPECT_EQ(guillotine_window_cover(dims, full, boxes, {4, 4, 2}, 0), 2);
+  EXPECT_EQ(guillotine_window_cover(dims, full, boxes, {2, 4, 4}, 0), 2);  // the thin side along any axis
+  EXPECT_EQ(guillotine_window_cover(dims, full, boxes, {4, 4, 4}, 0), 1);
+  EXPECT_EQ(guillotine_window_cover(dims, full, boxes, {3, 3, 3}, 0), 8);  // 3 + 1 per axis
+  EXPECT_EQ(guillotine_window_cover(dims, std::vector<uint8_t>(64, 0), boxes, {1, 1, 1}, 0), 0);
+  std::vector<uint8_t> corners(64, 0);
+  corners[0] = corners[63] = 1;
+  EXPECT_EQ(guillotine_window_cover(dims, corners, boxes, {3, 3, 3}, 0), 2);
+  // A cell whose material reaches 3 voxels along x: no window of 2 holds it.
+  boxes[5].hi.x = boxes[5].lo.x + 3;
+  EXPECT_GT(guillotine_window_cover(dims, full, boxes, {2, 2, 2}, 0), 1000);
+  EXPECT_EQ(guillotine_window_cover(dims, full, boxes, {3, 2, 2}, 0), 8);  // x 0-2 | 3, slabs of 2 in y and z
+  // A ball of diameter 12 voxels into boxes of 6.6: the octants (6 voxels a side) fit.
+  const int n = 12;
+  const std::array<int, 3> bd{n, n, n};
+  std::vector<uint8_t> ball(size_t(n * n * n), 0);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        ball[size_t((z * n + y) * n + x)] = (x - 5.5) * (x - 5.5) + (y - 5.5) * (y - 5.5) + (z - 5.5) * (z - 5.5) <= 36;
+  const std::vector<MaterialBox> bb = unit_boxes(bd);
+  EXPECT_EQ(guillotine_window_cover(bd, ball, bb, {6.6, 6.6, 6.6}, 1e-3), 8);
+  EXPECT_GT(greedy_window_cover(bd, ball, bb, {6.6, 6.6, 6.6}, 1e-3, 100), 9);  // why the slab cover exists
+}
+
 // Layouts from the search on a cube (4 and 6 parts, 20 seeds each), each
 // with a volume its base misses by one voxel
 // along its longest side while every other part fits: a gathered layout verifies with
