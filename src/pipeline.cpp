@@ -1,6 +1,7 @@
 // pipeline.cpp — the table of contents: reading it top to bottom is reading the method.
 #include "interlock/pipeline.h"
 
+#include <cctype>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -71,6 +72,24 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done);
 }
 
+std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& tried) {
+  const PipelineResult::CountTried* best = nullptr;
+  long long fewest = 0;
+  for (const auto& t : tried) {
+    // make_parts' attachment failure: "N boundary voxels could not be attached ..." or
+    // "N voxels (M of them internal voxels ...) could not be attached ...".
+    if (t.outcome.find(" could not be attached") == std::string::npos) continue;
+    if (t.outcome.empty() || !std::isdigit(static_cast<unsigned char>(t.outcome[0]))) continue;
+    const long long left = std::atoll(t.outcome.c_str());
+    if (!best || left < fewest) best = &t, fewest = left;
+  }
+  if (!best) return "";
+  const std::string n = std::to_string(best->parts), res = std::to_string(best->resolution);
+  return "the closest: " + n + " parts at resolution " + res + " left " + std::to_string(fewest) +
+         (fewest == 1 ? " voxel" : " voxels") + " unattached (--parts " + n + " --resolution " + res +
+         " with a longer --time-limit may split it)";
+}
+
 int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2) {
   if (!(longest_mm > 0 && volume_mm3 > 0 && area_mm2 > 0)) return 0;
   return int(std::ceil(longest_mm / (volume_mm3 / area_mm2) - 1e-9));
@@ -119,9 +138,10 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
   // One line: what each grid ended with, then the advice once (each grid's message carries
   // its own, the same every time).
   const bool fit = options.auto_parts && options.build_volume_mm[0] > 0;
+  const std::string closest = closest_attempt_note(log.tried);
   return make_error(ErrorCode::NoSolution,
                     std::string(fit ? "no part count fits the build volume" : "no interlocking layout") +
-                        " on any grid tried (" + why + "); try " +
+                        " on any grid tried (" + why + ")" + (closest.empty() ? "" : "; " + closest) + "; try " +
                         (fit ? "a larger build volume (--printer, --build-volume) or a smaller --margin, "
                              : "fewer parts (--parts), a larger --group-size, ") +
                         "a longer --time-limit, or another --seed");

@@ -164,9 +164,11 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     // attached like boundary voxels: on a thin model most of the leftovers can be those.
     int64_t internal_left = 0;
     for (CellIndex c : r.attach.unattached) internal_left += r.classes.roles[size_t(c)] == CellRole::Internal;
+    const bool one = r.attach.unattached.size() == 1;
     const std::string what =
-        internal_left == 0 ? " boundary voxels"
-                           : " voxels (" + std::to_string(internal_left) + " of them internal voxels outside the largest " +
+        internal_left == 0 ? (one ? " boundary voxel" : " boundary voxels")
+                           : (one ? " voxel (" : " voxels (") + std::to_string(internal_left) +
+                                 (one ? " internal voxel" : " of them internal voxels") + " outside the largest " +
                                  "connected region of internal voxels, where the parts are made: a finer --resolution may join them)";
     return make_error(ErrorCode::NoSolution,
                       std::to_string(r.attach.unattached.size()) + what + " could not be attached to any part " +

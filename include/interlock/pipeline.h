@@ -198,6 +198,11 @@ constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
 /// where the ring has 2,500 internal voxels. A chunky model never gets there (a ball's V/A
 /// is a sixth of its diameter: resolution 6).
 int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2);
+/// When no count fits on any grid: the attempt that came closest (a set of parts whose
+/// attachment left the fewest voxels), as advice for the error line: "the closest: 27
+/// parts at resolution 12 left 1 boundary voxel unattached (--parts 27 --resolution 12
+/// with a longer --time-limit may split it)". Empty when no attempt got that far.
+std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& tried);
 /// Times the parts are made again when their CSG results fail the checks.
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.

@@ -54,5 +54,28 @@ TEST(PartCount, ThinWallGridHasVoxelsOfVolumeOverArea) {
   EXPECT_EQ(thin_wall_resolution(300, 100, 0), 0);
 }
 
+// The error line of an automatic count that found nothing names the attempt that came
+// closest: the fewest voxels left by an attachment, first of equals; no note when no
+// attempt got to the attachment.
+TEST(PartCount, TheClosestAttemptIsTheOneThatLeftFewestVoxels) {
+  using T = PipelineResult::CountTried;
+  const std::vector<T> tried{
+      {5, 12, "the internal voxels need more than 6 boxes of the build volume (a greedy or a slab cover); try more parts"},
+      {18, 12, "12 boundary voxels could not be attached to any part after 2 sets of parts (the first at voxel (7, 7, 0))"},
+      {27, 12, "1 boundary voxel could not be attached to any part after 2 sets of parts"},
+      {27, 18, "7 voxels (3 of them internal voxels outside the largest connected region) could not be attached"},
+      {30, 18, "1 boundary voxel could not be attached to any part after 8 sets of parts"},
+      {30, 24, "no interlocking layout of 30 parts found in 1.1 s"}};
+  EXPECT_EQ(closest_attempt_note(tried),
+            "the closest: 27 parts at resolution 12 left 1 voxel unattached (--parts 27 --resolution 12 with a "
+            "longer --time-limit may split it)");
+  const std::vector<T> later{tried[1], tried[3]};
+  EXPECT_EQ(closest_attempt_note(later),
+            "the closest: 27 parts at resolution 18 left 7 voxels unattached (--parts 27 --resolution 18 with a "
+            "longer --time-limit may split it)");
+  EXPECT_EQ(closest_attempt_note({tried[0], tried[5]}), "");
+  EXPECT_EQ(closest_attempt_note({}), "");
+}
+
 }  // namespace
 }  // namespace interlock
