@@ -183,8 +183,9 @@ int guillotine_split(const std::array<int, 3>& dims, const std::vector<SlabCell>
   int windows = 0;
   size_t group = 0;  // the open group's first slab
   double glo = INFINITY, ghi = -INFINITY;
-  auto close = [&](size_t end_slab) {
-    windows += guillotine_split(dims, cells, idx, scratch, start[group], start[end_slab], axes, width, level + 1);
+  auto close = [&](size_t end_slab) {  // each term is at most kNone: the sum cannot overflow
+    windows = std::min(kNone, windows + guillotine_split(dims, cells, idx, scratch, start[group], start[end_slab],
+                                                         axes, width, level + 1));
   };
   for (size_t q = 0; q < n; ++q) {
     if (start[q + 1] == start[q]) continue;
@@ -199,7 +200,7 @@ int guillotine_split(const std::array<int, 3>& dims, const std::vector<SlabCell>
     }
   }
   close(n);
-  return std::min(windows, kNone);
+  return windows;
 }
 
 }  // namespace

@@ -84,6 +84,13 @@ TEST(GuillotineWindowCover, ExactCountsAndTheOctantsOfABall) {
   boxes[5].hi.x = boxes[5].lo.x + 3;
   EXPECT_GT(guillotine_window_cover(dims, full, boxes, {2, 2, 2}, 0), 1000);
   EXPECT_EQ(guillotine_window_cover(dims, full, boxes, {3, 2, 2}, 0), 8);  // x 0-2 | 3, slabs of 2 in y and z
+  // Every cell 3 voxels tall into windows 2 tall: cut along x first, each of the 8 slabs
+  // has no cover along z, and the count stays "none" (the slabs' sum must not overflow
+  // into a negative count).
+  const std::array<int, 3> bar{16, 2, 2};
+  std::vector<MaterialBox> tall = unit_boxes(bar);
+  for (MaterialBox& b : tall) b.hi.z = b.lo.z + 3;
+  EXPECT_GT(guillotine_window_cover(bar, std::vector<uint8_t>(64, 1), tall, {2, 2, 2}, 0), 1000);
   // A ball of diameter 12 voxels into boxes of 6.6: the octants (6 voxels a side) fit.
   const int n = 12;
   const std::array<int, 3> bd{n, n, n};
