@@ -208,9 +208,9 @@ OPTIONS
         The budget is counted work (cells visited by the search), not the wall clock, so
         that the same input, options and seed give the same parts on any machine and under
         any load; one second of it took about a second of wall clock on the 2-core machine
-        it was measured on. The
-        search also stops at 4 S + 1 seconds of wall clock (a far slower machine; then
-        the message says so).
+        it was measured on. Each search also stops at 8 times its share of S plus a
+        second of wall clock (4 times per lane; its two lanes share the cores): a safety
+        net for a far slower machine; then the message says so.
 
     --dump-dir DIR
         Write files a person can open: voxels_before.ply and voxels.ply (one coloured cube
