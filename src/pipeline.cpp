@@ -78,7 +78,7 @@ std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& 
   for (const auto& t : tried) {
     // make_parts' attachment failure: "N boundary voxels could not be attached ..." or
     // "N voxels (M of them internal voxels ...) could not be attached ...".
-    if (t.outcome.find(" could not be attached") == std::string::npos) continue;
+    if (t.outcome.find(kUnattachedPhrase) == std::string::npos) continue;
     if (t.outcome.empty() || !std::isdigit(static_cast<unsigned char>(t.outcome[0]))) continue;
     const long long left = std::atoll(t.outcome.c_str());
     if (!best || left < fewest) best = &t, fewest = left;

@@ -171,7 +171,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
                                  (one ? " internal voxel" : " of them internal voxels") + " outside the largest " +
                                  "connected region of internal voxels, where the parts are made: a finer --resolution may join them)";
     return make_error(ErrorCode::NoSolution,
-                      std::to_string(r.attach.unattached.size()) + what + " could not be attached to any part " +
+                      std::to_string(r.attach.unattached.size()) + what + kUnattachedPhrase + " " +
                           "after " + std::to_string(r.attach_tries) + " sets of parts (the first at voxel (" +
                           std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
                           "); candidate parts were passed over " + std::to_string(r.attach.rejected.build_volume) +

@@ -198,6 +198,9 @@ constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
 /// where the ring has 2,500 internal voxels. A chunky model never gets there (a ball's V/A
 /// is a sixth of its diameter: resolution 6).
 int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2);
+/// make_parts' error when the attachment leaves voxels: "N boundary voxels" + this + ...;
+/// closest_attempt_note reads N back from the messages with it.
+inline constexpr const char* kUnattachedPhrase = " could not be attached to any part";
 /// When no count fits on any grid: the attempt that came closest (a set of parts whose
 /// attachment left the fewest voxels), as advice for the error line: "the closest: 27
 /// parts at resolution 12 left 1 boundary voxel unattached (--parts 27 --resolution 12

@@ -1,10 +1,13 @@
 // fixtures.h — constructed meshes and small helpers shared by the tests.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "interlock/grid.h"
+#include "interlock/material_boxes.h"
 #include "interlock/mesh.h"
 
 namespace interlock::test {
@@ -17,6 +20,27 @@ inline GridSpec unit_grid(int nx, int ny, int nz) {
   s.dims = {nx, ny, nz};
   s.subsamples_per_axis = 8;
   return s;
+}
+
+/// A ball of voxels: the cells of an n^3 grid (x fastest) whose centres lie within
+/// `radius` of the grid's middle (cell coordinates (n-1)/2).
+inline std::vector<uint8_t> ball_cells(int n, double radius) {
+  std::vector<uint8_t> m(size_t(n) * size_t(n) * size_t(n), 0);
+  const double c = 0.5 * (n - 1);
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        m[(size_t(z) * size_t(n) + size_t(y)) * size_t(n) + size_t(x)] =
+            (x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c) <= radius * radius;
+  return m;
+}
+/// Per cell (x fastest) its own unit box [x, x+1] x [y, y+1] x [z, z+1].
+inline std::vector<MaterialBox> unit_cell_boxes(const std::array<int, 3>& dims) {
+  std::vector<MaterialBox> boxes;
+  for (int z = 0; z < dims[2]; ++z)
+    for (int y = 0; y < dims[1]; ++y)
+      for (int x = 0; x < dims[0]; ++x) boxes.push_back({Vec3{double(x), double(y), double(z)}, Vec3{x + 1.0, y + 1.0, z + 1.0}});
+  return boxes;
 }
 
 /// Axis-aligned box as 12 outward-oriented triangles (8 vertices).

@@ -245,15 +245,8 @@ TEST(ExtractParts, AVolumeFarTooSmallForTheCountFailsAtOnce) {
 // the slab cover too, so 8 parts are searched for instead of refused.
 TEST(ExtractParts, TheCheckBeforeTheSearchSeesTheOctantsOfABall) {
   const int n = 12;
-  std::vector<uint8_t> ball(size_t(n * n * n), 0);
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x)
-        ball[size_t((z * n + y) * n + x)] = (x - 5.5) * (x - 5.5) + (y - 5.5) * (y - 5.5) + (z - 5.5) * (z - 5.5) <= 36;
-  std::vector<MaterialBox> boxes;
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) boxes.push_back({Vec3{double(x), double(y), double(z)}, Vec3{x + 1.0, y + 1.0, z + 1.0}});
+  const std::vector<uint8_t> ball = test::ball_cells(n, 6);
+  const std::vector<MaterialBox> boxes = test::unit_cell_boxes({n, n, n});
   ASSERT_GT(detail::greedy_window_cover({n, n, n}, ball, boxes, {6, 6, 6}, 0, 100), 9);
   ExtractOptions o;
   o.parts = 8;

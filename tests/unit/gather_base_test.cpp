@@ -7,17 +7,12 @@
 #include "interlock/extract_parts.h"
 #include "interlock/verify_interlocking.h"
 #include "stages/gather_base.h"
+#include "support/fixtures.h"
 
 namespace interlock::detail {
 namespace {
 
-std::vector<MaterialBox> unit_boxes(const std::array<int, 3>& dims) {
-  std::vector<MaterialBox> boxes;
-  for (int z = 0; z < dims[2]; ++z)
-    for (int y = 0; y < dims[1]; ++y)
-      for (int x = 0; x < dims[0]; ++x) boxes.push_back({Vec3{double(x), double(y), double(z)}, Vec3{x + 1.0, y + 1.0, z + 1.0}});
-  return boxes;
-}
+std::vector<MaterialBox> unit_boxes(const std::array<int, 3>& dims) { return test::unit_cell_boxes(dims); }
 
 TEST(FittingWindows, LargestWindowOfAFullGrid) {
   const std::array<int, 3> dims{6, 4, 2};
@@ -94,11 +89,7 @@ TEST(GuillotineWindowCover, ExactCountsAndTheOctantsOfABall) {
   // A ball of diameter 12 voxels into boxes of 6.6: the octants (6 voxels a side) fit.
   const int n = 12;
   const std::array<int, 3> bd{n, n, n};
-  std::vector<uint8_t> ball(size_t(n * n * n), 0);
-  for (int z = 0; z < n; ++z)
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x)
-        ball[size_t((z * n + y) * n + x)] = (x - 5.5) * (x - 5.5) + (y - 5.5) * (y - 5.5) + (z - 5.5) * (z - 5.5) <= 36;
+  const std::vector<uint8_t> ball = test::ball_cells(n, 6);
   const std::vector<MaterialBox> bb = unit_boxes(bd);
   EXPECT_EQ(guillotine_window_cover(bd, ball, bb, {6.6, 6.6, 6.6}, 1e-3), 8);
   EXPECT_GT(greedy_window_cover(bd, ball, bb, {6.6, 6.6, 6.6}, 1e-3, 100), 9);  // why the slab cover exists

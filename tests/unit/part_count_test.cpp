@@ -63,7 +63,7 @@ TEST(PartCount, TheClosestAttemptIsTheOneThatLeftFewestVoxels) {
       {5, 12, "the internal voxels need more than 6 boxes of the build volume (a greedy or a slab cover); try more parts"},
       {18, 12, "12 boundary voxels could not be attached to any part after 2 sets of parts (the first at voxel (7, 7, 0))"},
       {27, 12, "1 boundary voxel could not be attached to any part after 2 sets of parts"},
-      {27, 18, "7 voxels (3 of them internal voxels outside the largest connected region) could not be attached"},
+      {27, 18, "7 voxels (3 of them internal voxels outside the largest connected region) could not be attached to any part after 2 sets of parts"},
       {30, 18, "1 boundary voxel could not be attached to any part after 8 sets of parts"},
       {30, 24, "no interlocking layout of 30 parts found in 1.1 s"}};
   EXPECT_EQ(closest_attempt_note(tried),
