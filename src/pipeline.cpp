@@ -1,7 +1,6 @@
 // pipeline.cpp — the table of contents: reading it top to bottom is reading the method.
 #include "interlock/pipeline.h"
 
-#include <cctype>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -65,6 +64,9 @@ std::string tried_counts(const std::vector<PipelineResult::CountTried>& tried) {
 /// when it found none.
 struct GridLog {
   std::vector<PipelineResult::CountTried> tried;
+  /// Set for the closest attempt's second try: only its count, with all the time given and
+  /// the seeds after its sets of parts.
+  std::optional<PipelineResult::CountTried> again;
   double longest_mm = 0, volume_mm3 = 0, area_mm2 = 0;  ///< the loaded model's (for the thin-wall grid)
 };
 Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
@@ -72,21 +74,19 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done);
 }
 
-std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& tried) {
+const PipelineResult::CountTried* closest_attempt(const std::vector<PipelineResult::CountTried>& tried) {
   const PipelineResult::CountTried* best = nullptr;
-  long long fewest = 0;
-  for (const auto& t : tried) {
-    // make_parts' attachment failure: "N boundary voxels could not be attached ..." or
-    // "N voxels (M of them internal voxels ...) could not be attached ...".
-    if (t.outcome.find(kUnattachedPhrase) == std::string::npos) continue;
-    if (t.outcome.empty() || !std::isdigit(static_cast<unsigned char>(t.outcome[0]))) continue;
-    const long long left = std::atoll(t.outcome.c_str());
-    if (!best || left < fewest) best = &t, fewest = left;
-  }
+  for (const auto& t : tried)
+    if (t.unattached >= 0 && (!best || t.unattached < best->unattached)) best = &t;
+  return best;
+}
+
+std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& tried) {
+  const PipelineResult::CountTried* best = closest_attempt(tried);
   if (!best) return "";
   const std::string n = std::to_string(best->parts), res = std::to_string(best->resolution);
-  return "the closest: " + n + " parts at resolution " + res + " left " + std::to_string(fewest) +
-         (fewest == 1 ? " voxel" : " voxels") + " unattached (--parts " + n + " --resolution " + res +
+  return "the closest: " + n + " parts at resolution " + res + " left " + std::to_string(best->unattached) +
+         (best->unattached == 1 ? " voxel" : " voxels") + " unattached (--parts " + n + " --resolution " + res +
          " with a longer --time-limit may split it)";
 }
 
@@ -110,21 +110,32 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
   std::string why;
   const size_t grids = std::size(kAutoResolutionFactors);
   const double started = search_clock.seconds();
+  const double limit = options.extraction.time_limit_s;
+  const auto time_left = [&] { return limit - (search_clock.seconds() - started); };
+  // Held back for the closest attempt's second try (only the automatic count knows one).
+  const double held = options.auto_parts ? limit / kClosestRetryShare : 0;
+  const auto close_attempt = [&]() -> const PipelineResult::CountTried* {
+    const PipelineResult::CountTried* c = closest_attempt(log.tried);
+    return c && c->unattached <= kRoomVoxels ? c : nullptr;
+  };
   int last_resolution = 0;
   for (size_t g = 0; g <= grids; ++g) {
     PipelineOptions o = options;
+    // Each grid gets an equal share of the time left (less what is held back): a grid that
+    // ends early (too few internal voxels for any count, say) hands its time on to the
+    // finer ones.
+    double share = std::max(time_left() - held, 0.05 * limit) / double(std::max<size_t>(grids - g, 1));
     if (g < grids) {
       o.grid.resolution = int(std::lround(options.grid.resolution * kAutoResolutionFactors[g]));
     } else {
-      // The thin-wall grid, when finer than the last: it gets all the time left.
+      // The thin-wall grid, when finer than the last: it gets all the time left, less the
+      // held share when an attempt came close enough for its second try.
       o.grid.resolution = thin_wall_resolution(log.longest_mm, log.volume_mm3, log.area_mm2);
       if (o.grid.resolution <= last_resolution) break;
+      share = std::max(time_left() - (close_attempt() ? held : 0.0), 0.05 * limit);
     }
     last_resolution = o.grid.resolution;
-    // Each grid gets an equal share of the time left: a grid that ends early (too few
-    // internal voxels for any count, say) hands its time on to the finer ones.
-    const double left = options.extraction.time_limit_s - (search_clock.seconds() - started);
-    o.extraction.time_limit_s = std::max(left, 0.05 * options.extraction.time_limit_s) / double(std::max<size_t>(grids - g, 1));
+    o.extraction.time_limit_s = share;
     auto r = run_pipeline_once(o, on_stage, &log);
     if (r) return r;  // its counts_tried has the coarser grids' counts first
     // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
@@ -134,6 +145,19 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
       break;
     }
     why += (why.empty() ? "" : "; ") + ("resolution " + std::to_string(o.grid.resolution) + ": " + without_advice(r.error().message));
+  }
+  // The closest attempt once more, with the time held back: the same grid and count, the
+  // next seeds.
+  if (const PipelineResult::CountTried* c = held > 0 ? close_attempt() : nullptr) {
+    PipelineOptions o = options;
+    o.grid.resolution = c->resolution;
+    o.extraction.time_limit_s = std::max(time_left(), 0.05 * limit);
+    log.again = *c;
+    auto r = run_pipeline_once(o, on_stage, &log);
+    if (r) return r;
+    if (r.error().code != ErrorCode::NoSolution) return r.error();
+    why += "; resolution " + std::to_string(o.grid.resolution) + ", " + std::to_string(log.again->parts) +
+           " parts again: " + without_advice(r.error().message);
   }
   // One line: what each grid ended with, then the advice once (each grid's message carries
   // its own, the same every time).
@@ -291,6 +315,12 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   //    crossed its voxels, say) sends the run back to make other parts, twice at most.
   PipelineOptions attempt = options;
   if (options.auto_parts) attempt.extraction.parts = smallest_part_count(r, options);
+  // The closest attempt's second try: its count only, with all the time, the next seeds.
+  const bool again = options.auto_parts && log && log->again;
+  if (again) {
+    attempt.extraction.parts = log->again->parts;
+    attempt.sets_before = log->again->sets;
+  }
   // A count needs two internal voxels per part at least (extract_parts): more parts than
   // that cannot be tried on this grid.
   int64_t domain = 0;
@@ -315,11 +345,16 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
       try_n.extraction.parts = n;
       const double left = options.extraction.time_limit_s - spent();
       if (options.auto_parts)
-        try_n.extraction.time_limit_s = std::min(options.extraction.time_limit_s / kAutoPartsShare, left);
+        try_n.extraction.time_limit_s = again ? left : std::min(options.extraction.time_limit_s / kAutoPartsShare, left);
       const size_t warnings = r.warnings.size();
       Status st = make_parts(r, try_n, done);
       if (!st) r.warnings.resize(warnings);  // a failed count's warnings are not the result's
-      if (options.auto_parts) r.counts_tried.push_back({n, options.grid.resolution, st ? "ok" : st.error().message});
+      if (options.auto_parts) {
+        PipelineResult::CountTried t{n, options.grid.resolution, st ? "ok" : st.error().message};
+        if (!st && r.has_parts && !r.attach.ok()) t.unattached = int64_t(r.attach.unattached.size()), t.sets = r.attach_tries;
+        t.again = again;
+        r.counts_tried.push_back(std::move(t));
+      }
       return st;
     };
     int failed = 0;  // the largest count that failed below the one found (0: none)
@@ -327,7 +362,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
       Status st = try_count(attempt.extraction.parts);
       if (st) break;
       const int next = next_auto_count(attempt.extraction.parts, cap);
-      const bool more = options.auto_parts && st.error().code == ErrorCode::NoSolution && next > attempt.extraction.parts &&
+      const bool more = options.auto_parts && !again && st.error().code == ErrorCode::NoSolution && next > attempt.extraction.parts &&
                         options.extraction.time_limit_s - spent() > 0.05;
       if (!more && log) log->tried.insert(log->tried.end(), r.counts_tried.begin(), r.counts_tried.end());
       if (!more)

@@ -16,6 +16,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   //    each within the printer's volume less a margin for the boundary voxels added later;
   // 8. the boundary voxels attached to them (Algorithm 1). When some cannot be placed, the
   //    parts are made again with another seed (the paper's remedy), a few times.
+  r.has_parts = false;  // until this count's parts are made (a failed count may leave none)
   ExtractOptions extract = options.extraction;
   SearchClock own_clock;  // a caller outside run_pipeline may give none
   if (!extract.clock) extract.clock = &own_clock;
@@ -98,7 +99,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       // Each set of parts gets the round's whole share, but none starts once the count's
       // time is spent: eight sets could take the next counts' time too.
       if (tries > 1 && extract.clock->seconds() - rounds_started >= options.extraction.time_limit_s) break;
-      extract.seed = options.grid.seed + uint64_t(tries - 1) * 0x9e3779b97f4a7c15ull;
+      extract.seed = options.grid.seed + uint64_t(tries - 1 + options.sets_before) * 0x9e3779b97f4a7c15ull;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
         last_error = extracted.error();

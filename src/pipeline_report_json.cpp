@@ -158,7 +158,8 @@ nlohmann::ordered_json part_count_object(const PipelineResult& r) {
   for (const auto& t : r.counts_tried)
     tried.push_back({{"parts", t.parts},
                      {"resolution", t.resolution > 0 ? nlohmann::ordered_json(t.resolution) : nlohmann::ordered_json(nullptr)},
-                     {"outcome", t.outcome}});
+                     {"outcome", t.outcome},
+                     {"again", t.again}});
   return {{"automatic", !r.counts_tried.empty()},
           {"parts", r.has_parts ? r.parts.layout.part_count : 0},
           {"whole_model", r.whole},

@@ -57,6 +57,9 @@ struct PipelineOptions {
   /// with auto_parts), the run is made again on finer grids (kAutoResolutionFactors), each
   /// with an equal share of the time limit left.
   bool auto_resolution = false;
+  /// Sets of parts an earlier attempt made at this grid and count: make_parts' seeds go on
+  /// from there (the closest attempt's second try, kClosestRetryShare).
+  int sets_before = 0;
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
@@ -107,6 +110,9 @@ struct PipelineResult {
     int parts = 0;
     int resolution = 0;   ///< voxels along the longest side
     std::string outcome;  ///< "ok" or the reason it failed
+    int64_t unattached = -1;  ///< voxels its best set of parts left unattached (-1: no set got that far)
+    int sets = 0;             ///< sets of parts it made (with unattached >= 0)
+    bool again = false;       ///< the closest attempt tried once more (kClosestRetryShare)
   };
   std::vector<CountTried> counts_tried;  ///< the automatic part count's attempts, in order
   int boundary_margin_voxels = 0;  ///< room per axis the internal parts left for boundary voxels
@@ -189,6 +195,11 @@ constexpr double kAutoPartsShare = 4;
 /// With 20 (a twelfth per count) the first failed; a quarter per count on the first grid
 /// would starve the finer grids and the second.
 constexpr double kDefaultTimeLimitS = 60;
+/// The default with the automatic part count and grid: the grids get the 60 s above, the
+/// closest attempt's second try the fifth held back (kClosestRetryShare). Taken out of 60,
+/// that fifth cost the grids' counts: Duck.obj found no count at 300 mm into the MINI,
+/// bimba, bunny, ring, torus and vase got 2-3 parts more.
+constexpr double kDefaultAutoTimeLimitS = 75;
 /// The automatic grid: the resolution given (12 by default) times these.
 constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
 /// After those, one grid for a thin-walled model: voxels as long as the model's volume over
@@ -198,14 +209,22 @@ constexpr double kAutoResolutionFactors[] = {1.0, 1.5, 2.0};
 /// where the ring has 2,500 internal voxels. A chunky model never gets there (a ball's V/A
 /// is a sixth of its diameter: resolution 6).
 int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2);
-/// make_parts' error when the attachment leaves voxels: "N boundary voxels" + this + ...;
-/// closest_attempt_note reads N back from the messages with it.
+/// make_parts' error when the attachment leaves voxels: "N boundary voxels" + this + ...
 inline constexpr const char* kUnattachedPhrase = " could not be attached to any part";
-/// When no count fits on any grid: the attempt that came closest (a set of parts whose
-/// attachment left the fewest voxels), as advice for the error line: "the closest: 27
-/// parts at resolution 12 left 1 boundary voxel unattached (--parts 27 --resolution 12
+/// The attempt that came closest: the set of parts whose attachment left the fewest voxels
+/// (the first of equals); null when no attempt got as far as the attachment.
+const PipelineResult::CountTried* closest_attempt(const std::vector<PipelineResult::CountTried>& tried);
+/// When no count fits on any grid: the closest attempt as advice for the error line: "the
+/// closest: 27 parts at resolution 12 left 1 voxel unattached (--parts 27 --resolution 12
 /// with a longer --time-limit may split it)". Empty when no attempt got that far.
 std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& tried);
+/// With the automatic part count and grid, --time-limit / this is held back from the
+/// grids' shares for a second try of the closest attempt, when its attachment left at most
+/// kRoomVoxels (with the seeds after its sets of parts). The pumpkin at 300 mm into the
+/// MINI: its 27 parts at resolution 12 left 1 voxel in the quarter of the first grid's
+/// share they had, and split with 12 s more; no finer grid comes near. When no attempt
+/// came that close, the thin-wall grid (if any) gets the share.
+constexpr double kClosestRetryShare = 5;
 /// Times the parts are made again when their CSG results fail the checks.
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.

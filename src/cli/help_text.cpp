@@ -75,7 +75,12 @@ OPTIONS
         12), each grid with an equal share of what is left of --time-limit (a grid
         that ends early hands its time on); then, for a thin-walled model, once more
         with voxels as long as its volume over its surface area (half the thickness of
-        a plate), when that grid is finer, with all the time left.
+        a plate), when that grid is finer, with all the time left. With the automatic
+        part count, a fifth of --time-limit is held back from these shares: when no
+        grid gives a layout, the count and grid whose parts left the fewest voxels
+        unattached (40 at most) are tried once more with it and the next seeds (the
+        report marks it "again"); when no attempt came that close, the thin-wall grid
+        gets it.
 
     --voxel-size MM
         Use this voxel edge length in mm instead of --resolution.
@@ -204,7 +209,9 @@ OPTIONS
 
     --time-limit S
         The part search's budget before it gives up (exit status 3). With the automatic
-        part count this bounds all counts and grids tried together. Default: 60.
+        part count this bounds all counts and grids tried together. Default: 60; 75 with
+        the automatic part count and grid (60 for the grids, 15 held back for the
+        closest attempt's second try: see --resolution).
         The budget is counted work (cells visited by the search), not the wall clock, so
         that the same input, options and seed give the same parts on any machine and under
         any load; one second of it took about a second of wall clock on the 2-core machine

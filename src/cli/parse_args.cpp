@@ -101,6 +101,9 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   CliOptions opts = p.opts;
   opts.pipeline.auto_parts = p.app.count("--parts") == 0;
   opts.pipeline.auto_resolution = p.app.count("--resolution") == 0 && p.app.count("--voxel-size") == 0;
+  // Both automatic: a fifth more, held back for the closest attempt's second try.
+  if (opts.pipeline.auto_parts && opts.pipeline.auto_resolution && p.app.count("--time-limit") == 0)
+    opts.pipeline.extraction.time_limit_s = kDefaultAutoTimeLimitS;
   if (opts.help || opts.version) return opts;
   auto unit = parse_unit(p.unit);
   if (!unit)

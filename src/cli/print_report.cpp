@@ -93,7 +93,7 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
     for (size_t i = 0; i < r.counts_tried.size(); ++i) {
       const auto& t = r.counts_tried[i];
       if (i == 0 || t.resolution != r.counts_tried[i - 1].resolution) out << (i ? ";" : "") << " resolution " << t.resolution << ":";
-      out << " " << t.parts << (t.outcome == "ok" ? " (ok)" : " (no)");
+      out << " " << t.parts << (t.outcome == "ok" ? " (ok" : " (no") << (t.again ? ", again)" : ")");
     }
     out << "\n";
   }

@@ -11,6 +11,7 @@
 #include "cli/parse_args.h"
 #include "interlock/assembly_file.h"
 #include "interlock/extract_parts.h"
+#include "interlock/pipeline.h"
 #include "io/three_mf.h"
 #include "support/fixtures.h"
 
@@ -277,6 +278,23 @@ TEST(Cli, VersionExitsWith0) {
 
 namespace interlock {
 namespace {
+
+// The default --time-limit: 60 s for the grids, and with the automatic count and grid a
+// fifth more held back for the closest attempt's second try; a given limit is kept.
+TEST(Cli, TheDefaultTimeLimitHoldsBackAFifthWhenCountAndGridAreAutomatic) {
+  const auto limit = [](std::vector<const char*> args) {
+    args.insert(args.begin(), "interlock");
+    auto o = cli::parse_args(int(args.size()), args.data());
+    EXPECT_TRUE(o) << (o ? "" : o.error().message);
+    return o ? o.value().pipeline.extraction.time_limit_s : -1.0;
+  };
+  EXPECT_EQ(limit({"m.stl"}), kDefaultAutoTimeLimitS);
+  EXPECT_EQ(kDefaultAutoTimeLimitS - kDefaultAutoTimeLimitS / kClosestRetryShare, kDefaultTimeLimitS);
+  EXPECT_EQ(limit({"m.stl", "--parts", "4"}), kDefaultTimeLimitS);
+  EXPECT_EQ(limit({"m.stl", "--resolution", "12"}), kDefaultTimeLimitS);
+  EXPECT_EQ(limit({"m.stl", "--voxel-size", "5"}), kDefaultTimeLimitS);
+  EXPECT_EQ(limit({"m.stl", "--time-limit", "30"}), 30.0);
+}
 
 TEST(Cli, PartOptionsAreChecked) {
   test::TempDir d;

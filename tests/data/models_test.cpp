@@ -227,5 +227,43 @@ TEST(SharedModels, AutomaticCountClimbsAndBisectsInATightVolume) {
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
 }
 
+// The pumpkin at 300 mm into the MINI with no option (issue 9): no grid's counts fit in
+// their shares; its 27 parts at resolution 12 left one boundary voxel, and the fifth of the
+// time held back for that closest attempt splits it. Without the second try the run ends
+// with exit 3.
+TEST(SharedModels, TheClosestAttemptIsTriedAgainWithTheTimeHeldBack) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  test::TempDir d;
+  test::CommandResult r =
+      test::run_interlock({dir + "/models/pumpkin.obj", "--longest", "300", "--printer", "mini", "-o", d.file("out")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(ok, again)"), std::string::npos) << r.out;
+  std::ifstream in(d.file("out/assembly.json"));
+  const auto j = nlohmann::json::parse(in);
+  const auto& tried = j["part_count"]["tried"];
+  ASSERT_GE(tried.size(), 2u);
+  const auto& last = tried.back();
+  EXPECT_EQ(last["again"], true);
+  EXPECT_EQ(last["outcome"], "ok");
+  EXPECT_EQ(j["part_count"]["parts"], last["parts"]);
+  // The count and grid tried again are the ones that came closest before: a failure that
+  // left voxels unattached, and every grid before it failed.
+  int first_tries = 0;
+  for (size_t i = 0; i + 1 < tried.size(); ++i) {
+    EXPECT_EQ(tried[i]["again"], false);
+    EXPECT_NE(tried[i]["outcome"], "ok");
+    if (tried[i]["parts"] == last["parts"] && tried[i]["resolution"] == last["resolution"]) {
+      ++first_tries;
+      EXPECT_NE(tried[i]["outcome"].get<std::string>().find(kUnattachedPhrase), std::string::npos);
+    }
+  }
+  EXPECT_EQ(first_tries, 1);
+  ASSERT_EQ(j["parts"].size(), last["parts"].get<size_t>());
+  for (const auto& part : j["parts"])
+    for (int a = 0; a < 3; ++a)
+      EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
+}
+
 }  // namespace
 }  // namespace interlock

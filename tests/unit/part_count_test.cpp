@@ -59,13 +59,16 @@ TEST(PartCount, ThinWallGridHasVoxelsOfVolumeOverArea) {
 // attempt got to the attachment.
 TEST(PartCount, TheClosestAttemptIsTheOneThatLeftFewestVoxels) {
   using T = PipelineResult::CountTried;
-  const std::vector<T> tried{
-      {5, 12, "the internal voxels need more than 6 boxes of the build volume (a greedy or a slab cover); try more parts"},
-      {18, 12, "12 boundary voxels could not be attached to any part after 2 sets of parts (the first at voxel (7, 7, 0))"},
-      {27, 12, "1 boundary voxel could not be attached to any part after 2 sets of parts"},
-      {27, 18, "7 voxels (3 of them internal voxels outside the largest connected region) could not be attached to any part after 2 sets of parts"},
-      {30, 18, "1 boundary voxel could not be attached to any part after 8 sets of parts"},
-      {30, 24, "no interlocking layout of 30 parts found in 1.1 s"}};
+  const auto left = [](int parts, int resolution, int64_t unattached) {
+    return T{parts, resolution, "could not be attached", unattached, 2, false};
+  };
+  const std::vector<T> tried{{5, 12, "the internal voxels need more than 6 boxes of the build volume"},
+                             left(18, 12, 12),
+                             left(27, 12, 1),
+                             left(27, 18, 7),
+                             left(30, 18, 1),
+                             {30, 24, "no interlocking layout of 30 parts found in 1.1 s"}};
+  EXPECT_EQ(closest_attempt(tried), &tried[2]);
   EXPECT_EQ(closest_attempt_note(tried),
             "the closest: 27 parts at resolution 12 left 1 voxel unattached (--parts 27 --resolution 12 with a "
             "longer --time-limit may split it)");
@@ -73,6 +76,7 @@ TEST(PartCount, TheClosestAttemptIsTheOneThatLeftFewestVoxels) {
   EXPECT_EQ(closest_attempt_note(later),
             "the closest: 27 parts at resolution 18 left 7 voxels unattached (--parts 27 --resolution 18 with a "
             "longer --time-limit may split it)");
+  EXPECT_EQ(closest_attempt(std::vector<T>{tried[0], tried[5]}), nullptr);
   EXPECT_EQ(closest_attempt_note({tried[0], tried[5]}), "");
   EXPECT_EQ(closest_attempt_note({}), "");
 }
