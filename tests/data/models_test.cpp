@@ -234,6 +234,7 @@ TEST(SharedModels, AutomaticCountClimbsAndBisectsInATightVolume) {
 TEST(SharedModels, TheClosestAttemptIsTriedAgainWithTheTimeHeldBack) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  if (test::under_sanitizer()) GTEST_SKIP() << "75 s of counted search: the release run has it (15 min under ASan)";
   test::TempDir d;
   test::CommandResult r =
       test::run_interlock({dir + "/models/pumpkin.obj", "--longest", "300", "--printer", "mini", "-o", d.file("out")});

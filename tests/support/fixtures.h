@@ -98,6 +98,16 @@ inline int seeds_for_run(int full) {
 #endif
 }
 
+/// True in the AddressSanitizer build: a test whose search alone runs a minute of counted
+/// work skips there (5-6 times slower under ASan, and near the search's wall-clock net).
+inline bool under_sanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#else
+  return false;
+#endif
+}
+
 /// ../shared/data relative to the source tree, or empty when it is not there.
 std::string shared_data_dir();
 
