@@ -231,7 +231,9 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
     j["plates"] = {{"file", "parts.3mf"},
                    {"count", r.plates.plates},
                    {"bed_mm", {r.plates.bed_x, r.plates.bed_y}},
-                   {"pitch_x_mm", r.plates.pitch_x}};
+                   {"columns", r.plates.columns},
+                   {"pitch_x_mm", r.plates.pitch_x},
+                   {"pitch_y_mm", r.plates.pitch_y}};
   j["assembly_steps"] = steps_array(r);
   j["group_size"] = base["group_size"];
   j["clearance_mm"] = o.solids.clearance_mm;

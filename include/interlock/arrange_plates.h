@@ -1,6 +1,7 @@
 // arrange_plates.h — the print-posed parts laid out on as few build plates as hold them
 // (parts.3mf): footprints (x, y of each part's box) packed in shelves, tallest first, with
-// a gap between parts so a slicer keeps them apart; plates side by side along +x.
+// a gap between parts so a slicer keeps them apart; the plates in rows along +x, the rows
+// along +y, as square as their count allows (plate_origin).
 #pragma once
 
 #include <array>
@@ -19,7 +20,13 @@ struct PlateLayout {
   std::vector<PlatePlacement> parts;  ///< per part, in part order
   int plates = 0;
   double bed_x = 0, bed_y = 0;  ///< the plate's usable size
-  double pitch_x = 0;           ///< plate k starts at x = k * pitch_x
+  double pitch_x = 0, pitch_y = 0;  ///< from one plate's origin to the next one's in its row, and row to row
+  int columns = 1;                  ///< plates per row: ceil(sqrt(plates))
+  /// Where plate k (0-based) starts: column k % columns, row k / columns. A square keeps
+  /// every part near the origin: PrusaSlicer 2.5 (Debian 12) slices nothing farther than
+  /// about 2.1 m from it (32-bit coordinates in nanometres), which a single row of twelve
+  /// 170 mm plates passed (Buddha head and pumpkin at 300 mm into the MINI).
+  Vec3 plate_origin(int k) const { return {double(k % columns) * pitch_x, double(k / columns) * pitch_y, 0}; }
 };
 
 constexpr double kPlateGapMm = 6;       ///< between parts (PrusaSlicer's default object distance)

@@ -125,8 +125,8 @@ OPTIONS
         print/part_01.stl, ... (each turned to lie on its largest flat face at z = 0, at
         the bed's corner, within the build volume; the rotation is in assembly.json),
         parts.3mf (those print poses as objects part_01, ... on as few build plates as
-        hold them, 6 mm apart; plates side by side along +x, 20 mm apart; the plate of
-        each part is in assembly.json), assembly.glb (the parts assembled, one colour
+        hold them, 6 mm apart; the plates 20 mm apart in a square of rows along +x,
+        plate 1 at the origin; the plate of each part is in assembly.json), assembly.glb (the parts assembled, one colour
         each, with an animation "disassembly" that takes them out one by one along their
         removal directions), preview.png (the parts drawn apart along their removal
         directions, 960 x 720) and

@@ -41,6 +41,7 @@ PlateLayout pack(const std::vector<Box3>& boxes, const std::vector<size_t>& orde
   out.bed_x = bed_x;
   out.bed_y = bed_y;
   out.pitch_x = out.bed_x + kPlateSpacingMm;
+  out.pitch_y = out.bed_y + kPlateSpacingMm;
   // Shelves per plate: a row at y0 of depth h, filled to x.
   struct Shelf {
     double y0, h, x;
@@ -57,7 +58,7 @@ PlateLayout pack(const std::vector<Box3>& boxes, const std::vector<size_t>& orde
       }
       for (Shelf& s : plates[p]) {
         if (h <= s.h + 1e-9 && s.x + w <= out.bed_x + 1e-9) {
-          out.parts[i] = {int(p), {double(p) * out.pitch_x + s.x, s.y0, 0}};
+          out.parts[i] = {int(p), {s.x, s.y0, 0}};
           s.x += w + kPlateGapMm;
           placed = true;
           break;
@@ -65,25 +66,28 @@ PlateLayout pack(const std::vector<Box3>& boxes, const std::vector<size_t>& orde
       }
       if (!placed && plate_top[p] + h <= out.bed_y + 1e-9 && w <= out.bed_x + 1e-9) {
         plates[p].push_back({plate_top[p], h, w + kPlateGapMm});
-        out.parts[i] = {int(p), {double(p) * out.pitch_x, plate_top[p], 0}};
+        out.parts[i] = {int(p), {0, plate_top[p], 0}};
         plate_top[p] += h + kPlateGapMm;
         placed = true;
       }
       if (!placed && plates[p].empty()) {  // larger than an empty plate: alone on it
         plates[p].push_back({0, h, out.bed_x});
-        out.parts[i] = {int(p), {double(p) * out.pitch_x, 0, 0}};
+        out.parts[i] = {int(p), {0, 0, 0}};
         plate_top[p] = out.bed_y;
         placed = true;
       }
     }
   }
-  // Offsets move each box's minimum corner to its place.
+  // The plates in a square (plate_origin); offsets move each box's minimum corner to its
+  // place on its plate.
+  out.plates = int(plates.size());
+  out.columns = std::max(1, int(std::ceil(std::sqrt(double(out.plates)) - 1e-9)));
   for (size_t i = 0; i < boxes.size(); ++i) {
+    out.parts[i].offset = out.parts[i].offset + out.plate_origin(out.parts[i].plate);
     out.parts[i].offset.x -= boxes[i].min.x;
     out.parts[i].offset.y -= boxes[i].min.y;
     out.parts[i].offset.z -= boxes[i].min.z;
   }
-  out.plates = int(plates.size());
   return out;
 }
 

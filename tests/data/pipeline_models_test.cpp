@@ -123,9 +123,11 @@ TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
     EXPECT_NEAR(signed_volume(o.mesh), signed_volume(pose), 1e-4 * signed_volume(pose)) << f;
     const PlatePlacement& at = r.plates.parts[k];
     const Box3 b = bounding_box(o.mesh.vertices);
-    EXPECT_GE(b.min.x + o.translation.x, at.plate * r.plates.pitch_x - 1e-3) << f;
-    EXPECT_LE(b.max.x + o.translation.x, at.plate * r.plates.pitch_x + r.plates.bed_x + 1e-3) << f;
-    EXPECT_LE(b.max.y + o.translation.y, r.plates.bed_y + 1e-3) << f;
+    const Vec3 origin = r.plates.plate_origin(at.plate);
+    EXPECT_GE(b.min.x + o.translation.x, origin.x - 1e-3) << f;
+    EXPECT_LE(b.max.x + o.translation.x, origin.x + r.plates.bed_x + 1e-3) << f;
+    EXPECT_GE(b.min.y + o.translation.y, origin.y - 1e-3) << f;
+    EXPECT_LE(b.max.y + o.translation.y, origin.y + r.plates.bed_y + 1e-3) << f;
     EXPECT_NEAR(b.min.z + o.translation.z, 0, 1e-3) << f;
   }
   // assembly.glb: every part, assembled (our glTF reader takes it back as one clean solid

@@ -24,11 +24,11 @@ void expect_valid(const std::vector<Box3>& boxes, const PlateLayout& layout) {
     ASSERT_GE(p.plate, 0);
     ASSERT_LT(p.plate, layout.plates);
     const Vec3 lo = boxes[i].min + p.offset, hi = boxes[i].max + p.offset;
-    const double x0 = p.plate * layout.pitch_x;
-    EXPECT_GE(lo.x, x0 - 1e-9);
-    EXPECT_LE(hi.x, x0 + layout.bed_x + 1e-9);
-    EXPECT_GE(lo.y, -1e-9);
-    EXPECT_LE(hi.y, layout.bed_y + 1e-9);
+    const Vec3 origin = layout.plate_origin(p.plate);
+    EXPECT_GE(lo.x, origin.x - 1e-9);
+    EXPECT_LE(hi.x, origin.x + layout.bed_x + 1e-9);
+    EXPECT_GE(lo.y, origin.y - 1e-9);
+    EXPECT_LE(hi.y, origin.y + layout.bed_y + 1e-9);
     EXPECT_NEAR(lo.z, 0, 1e-12);
     placed.push_back({lo, hi});
   }
@@ -58,7 +58,26 @@ TEST(ArrangePlates, ExactCountsOnConstructedFootprints) {
   EXPECT_EQ(b.plates, 4);
   EXPECT_DOUBLE_EQ(b.pitch_x, 170 + kPlateSpacingMm);
   expect_valid(big, b);
-  for (int k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(b.parts[size_t(k)].offset.x, k * b.pitch_x);
+  // Four plates: two rows of two.
+  EXPECT_EQ(b.columns, 2);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(b.parts[size_t(k)].offset.x, (k % 2) * b.pitch_x);
+    EXPECT_DOUBLE_EQ(b.parts[size_t(k)].offset.y, (k / 2) * b.pitch_y);
+  }
+  // 26 plates (pumpkin's 27 parts at 300 mm into the MINI): 6 columns, 5 rows; every part
+  // within 1.2 m of the origin, where a row of 26 plates reached 4.9 m and PrusaSlicer 2.5
+  // sliced nothing past 2.1 m.
+  std::vector<Box3> many(26, box(150, 150, 100));
+  PlateLayout m = arrange_plates(many, {170, 170, 170});
+  EXPECT_EQ(m.plates, 26);
+  EXPECT_EQ(m.columns, 6);
+  expect_valid(many, m);
+  double far = 0;
+  for (size_t k = 0; k < many.size(); ++k) {
+    const Vec3 hi = many[k].max + m.parts[k].offset;
+    far = std::max({far, hi.x, hi.y});
+  }
+  EXPECT_DOUBLE_EQ(far, 5 * 190.0 + 150);
   // Boxes not at the origin are moved by their minimum corner.
   std::vector<Box3> shifted{{{10, 20, 5}, {40, 50, 25}}};
   PlateLayout c = arrange_plates(shifted, {170, 170, 170});
