@@ -102,9 +102,13 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       extract.seed = options.grid.seed + uint64_t(tries - 1 + options.sets_before) * 0x9e3779b97f4a7c15ull;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
-        last_error = extracted.error();
+        // A round the check before the search refused says less than an earlier one whose
+        // search ran and found nothing: "need more than 9 boxes" after margin 2 hid that
+        // the round without a margin had room and searched (pumpkin at 300 mm).
+        const bool refused = limited && !can_extract[size_t(round - first_round)];
+        if (!last_error || !refused) last_error = extracted.error();
         if (!have && round + 1 < rounds && limited) break;  // the next margin
-        if (!have) return extracted.error();
+        if (!have) return *last_error;
         break;  // keep the best set so far: its leftovers say more than "no layout"
       }
       ExtractResult parts = std::move(extracted.value());

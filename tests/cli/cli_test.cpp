@@ -394,6 +394,15 @@ TEST(Cli, NoSolutionExitsWith3AndAHint) {
     EXPECT_EQ(r.err.find("; try "), r.err.rfind("; try ")) << r.err;
     EXPECT_NE(r.err.find("; try a larger build volume"), std::string::npos) << r.err;
   }
+  // A 100 mm cube into 55 mm boxes, 8 parts: the rounds without a margin have room and
+  // search (and find nothing in 0.01 s); the two-voxel margin round is refused by the
+  // check. The error is the search's, not the later refusal's "need more than 9 boxes".
+  test::write_binary_stl(d.file("c.stl"), test::make_box({0, 0, 0}, {100, 100, 100}));
+  r = run_interlock({d.file("c.stl"), "--parts", "8", "--resolution", "10", "--build-volume", "55x55x55", "--margin", "0",
+                     "--time-limit", "0.01", "-q"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("no interlocking layout of 8 parts found"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("need more than"), std::string::npos) << r.err;
 }
 
 }  // namespace
