@@ -55,7 +55,7 @@ struct PipelineOptions {
   int max_auto_parts = 30;
   /// No --resolution / --voxel-size: when no layout is found at the resolution (no count
   /// with auto_parts), the run is made again on finer grids (kAutoResolutionFactors), each
-  /// with an equal share of the time limit left.
+  /// with an equal share of the time limit left (less kClosestRetryShare's, with auto_parts).
   bool auto_resolution = false;
   /// Sets of parts an earlier attempt made at this grid and count: make_parts' seeds go on
   /// from there (the closest attempt's second try, kClosestRetryShare).

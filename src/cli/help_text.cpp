@@ -126,10 +126,10 @@ OPTIONS
         the bed's corner, within the build volume; the rotation is in assembly.json),
         parts.3mf (those print poses as objects part_01, ... on as few build plates as
         hold them, 6 mm apart; the plates 20 mm apart in a square of rows along +x,
-        plate 1 at the origin; the plate of each part is in assembly.json), assembly.glb (the parts assembled, one colour
-        each, with an animation "disassembly" that takes them out one by one along their
-        removal directions), preview.png (the parts drawn apart along their removal
-        directions, 960 x 720) and
+        plate 1 at the origin; the plate of each part is in assembly.json),
+        assembly.glb (the parts assembled, one colour each, with an animation
+        "disassembly" that takes them out one by one along their removal directions),
+        preview.png (the parts drawn apart along their removal directions, 960 x 720) and
         assembly.json (the voxel layout, removal directions, per-part volume and bounding
         box, the input's SHA-256, every option, timings). The folder is written under a
         temporary name and renamed when complete: a failed run leaves nothing behind.

@@ -264,6 +264,10 @@ TEST(SharedModels, TheClosestAttemptIsTriedAgainWithTheTimeHeldBack) {
   for (const auto& part : j["parts"])
     for (int a = 0; a < 3; ++a)
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
+  // The folder the second try wrote passes the verifier as a user runs it (the part files
+  // read back, the layout and the build volume checked).
+  r = test::run_interlock({"verify", d.file("out")});
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
 }  // namespace

@@ -88,16 +88,6 @@ class TempDir {
   std::string path_;
 };
 
-/// How many seeds a many-seed test runs: `full`, or 2 under AddressSanitizer (every
-/// seed is already covered by the release run; the sanitizer run looks for memory bugs).
-inline int seeds_for_run(int full) {
-#if defined(__SANITIZE_ADDRESS__)
-  return full < 2 ? full : 2;
-#else
-  return full;
-#endif
-}
-
 /// True in the AddressSanitizer build: a test whose search alone runs a minute of counted
 /// work skips there (5-6 times slower under ASan, and near the search's wall-clock net).
 inline bool under_sanitizer() {
@@ -107,6 +97,10 @@ inline bool under_sanitizer() {
   return false;
 #endif
 }
+
+/// How many seeds a many-seed test runs: `full`, or 2 under AddressSanitizer (every
+/// seed is already covered by the release run; the sanitizer run looks for memory bugs).
+inline int seeds_for_run(int full) { return under_sanitizer() && full > 2 ? 2 : full; }
 
 /// ../shared/data relative to the source tree, or empty when it is not there.
 std::string shared_data_dir();
