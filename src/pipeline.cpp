@@ -147,8 +147,18 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
     why += (why.empty() ? "" : "; ") + ("resolution " + std::to_string(o.grid.resolution) + ": " + without_advice(r.error().message));
   }
   // The closest attempt once more, with the time held back: the same grid and count, the
-  // next seeds.
-  if (const PipelineResult::CountTried* c = held > 0 ? close_attempt() : nullptr) {
+  // next seeds. When no attempt came close (and no thin-wall grid took the time), the
+  // middle grid's climb goes on: its next count (kClosestRetryShare).
+  const PipelineResult::CountTried* c = held > 0 ? close_attempt() : nullptr;
+  PipelineResult::CountTried climb;
+  if (!c && held > 0 && time_left() >= held / 2) {
+    const int middle = int(std::lround(options.grid.resolution * kAutoResolutionFactors[1]));
+    for (const auto& t : log.tried)
+      if (t.resolution == middle && t.parts > climb.parts) climb = {t.parts, t.resolution, t.outcome};
+    climb.parts = next_auto_count(climb.parts, options.max_auto_parts);
+    if (climb.resolution > 0) c = &climb;
+  }
+  if (c) {
     PipelineOptions o = options;
     o.grid.resolution = c->resolution;
     o.extraction.time_limit_s = std::max(time_left(), 0.05 * limit);
@@ -319,7 +329,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   const bool again = options.auto_parts && log && log->again;
   if (again) {
     attempt.extraction.parts = log->again->parts;
-    attempt.sets_before = log->again->sets;
+    attempt.sets_before = std::max(log->again->sets, 1);  // a search that made no set: new seeds all the same
   }
   // A count needs two internal voxels per part at least (extract_parts): more parts than
   // that cannot be tried on this grid.
@@ -470,8 +480,9 @@ Status write_outputs(PipelineResult& r, const PipelineOptions& options, const st
 }  // namespace
 
 int next_auto_count(int n, int cap) {
-  // From 4: 4, 6, 9, 14, 21, 30. Steps of one (4, 5, 6, ...) spent a grid's time on counts
-  // a third of what a tight volume needs: a failing count costs its whole share.
+  // From 4, to the cap of 45: 4, 6, 9, 14, 21, 32, 45. Steps of one (4, 5, 6, ...) spent a
+  // grid's time on counts a third of what a tight volume needs: a failing count costs its
+  // whole share.
   return std::min(std::max(n + 1, (3 * n + 1) / 2), std::max(cap, n));
 }
 

@@ -52,7 +52,7 @@ struct PipelineOptions {
   /// No --parts: the smallest part count from a lower bound up to max_auto_parts for which
   /// every part fits the build volume (extraction.parts is then ignored).
   bool auto_parts = false;
-  int max_auto_parts = 30;
+  int max_auto_parts = 45;
   /// No --resolution / --voxel-size: when no layout is found at the resolution (no count
   /// with auto_parts), the run is made again on finer grids (kAutoResolutionFactors), each
   /// with an equal share of the time limit left (less kClosestRetryShare's, with auto_parts).
@@ -112,7 +112,7 @@ struct PipelineResult {
     std::string outcome;  ///< "ok" or the reason it failed
     int64_t unattached = -1;  ///< voxels its best set of parts left unattached (-1: no set got that far)
     int sets = 0;             ///< sets of parts it made (with unattached >= 0)
-    bool again = false;       ///< the closest attempt tried once more (kClosestRetryShare)
+    bool again = false;       ///< tried with the time held back: the closest attempt once more, or the middle grid's next count (kClosestRetryShare)
   };
   std::vector<CountTried> counts_tried;  ///< the automatic part count's attempts, in order
   int boundary_margin_voxels = 0;  ///< room per axis the internal parts left for boundary voxels
@@ -223,7 +223,14 @@ std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& 
 /// kRoomVoxels (with the seeds after its sets of parts). The pumpkin at 300 mm into the
 /// MINI: its 27 parts at resolution 12 left 1 voxel in the quarter of the first grid's
 /// share they had, and split with 12 s more; no finer grid comes near. When no attempt
-/// came that close, the thin-wall grid (if any) gets the share.
+/// came that close, the thin-wall grid (if any) gets the share; without one, the middle
+/// grid (kAutoResolutionFactors[1]) goes on climbing: the count after its largest
+/// (next_auto_count; the cap again, with new seeds, when that was the cap). The ball at
+/// 300 mm into the MINI: every grid's climb spends its time on 6 to 32 (the slab cover
+/// lets 6 and 9 through the check; the look-ahead then prunes every key) and no attempt
+/// comes within 40 voxels; 45 parts at resolution 18 with 15 s split it (2 of 2 seeds;
+/// 0 of 2 at 12 and at 24: the coarsest grid leaves the parts the least room in voxels,
+/// the finest searches slowest).
 constexpr double kClosestRetryShare = 5;
 /// Times the parts are made again when their CSG results fail the checks.
 constexpr int kGeometryRetries = 2;

@@ -80,7 +80,7 @@ OPTIONS
         grid gives a layout, the count and grid whose parts left the fewest voxels
         unattached (40 at most) are tried once more with it and the next seeds (the
         report marks it "again"); when no attempt came that close, the thin-wall grid
-        gets it.
+        gets it, and without one the grid of 18 goes on to its next count.
 
     --voxel-size MM
         Use this voxel edge length in mm instead of --resolution.
@@ -162,7 +162,7 @@ OPTIONS
         Number of parts. 2 to 1000. Default: automatic: the smallest count for which every
         part fits the build volume, tried from a lower bound (the volume of the model's box
         over the printer's, at least 2) upwards by half as many again each time (4, 6, 9,
-        14, 21, 30) to 30 (or two internal voxels per part); a count found after a skipped
+        14, 21, 32) to 45 (or two internal voxels per part); a count found after a skipped
         range is bisected down while time is left (14 works: 11, then 10 or 12). Each
         count gets a quarter of its grid's share of --time-limit and all of them fit
         within it, then finer grids are tried (see --resolution); the report lists the

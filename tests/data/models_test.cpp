@@ -227,47 +227,95 @@ TEST(SharedModels, AutomaticCountClimbsAndBisectsInATightVolume) {
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
 }
 
+/// A shared model (by file name) at 300 mm into the MINI with no other option, written to
+/// d/out: the run's output and its assembly.json. Skips without ../shared/data and under a
+/// sanitizer (75 s of counted search: 15 min under ASan; the release run has it); the
+/// assembly stays null when skipped or failed (the failure reported here). Every run
+/// here splits only with the time held back (kClosestRetryShare).
+struct MiniRun {
+  test::TempDir d;
+  test::CommandResult run;
+  nlohmann::json assembly;
+};
+void split_into_the_mini(const std::string& model, MiniRun& m) {
+  test::TempDir& d = m.d;
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  if (test::under_sanitizer()) GTEST_SKIP() << "75 s of counted search: the release run has it (15 min under ASan)";
+  m.run = test::run_interlock({dir + "/models/" + model, "--longest", "300", "--printer", "mini", "-o", d.file("out")});
+  ASSERT_EQ(m.run.exit_code, 0) << m.run.err;
+  EXPECT_NE(m.run.out.find("(ok, again)"), std::string::npos) << m.run.out;
+  std::ifstream in(d.file("out/assembly.json"));
+  const auto j = nlohmann::json::parse(in);
+  // The last count tried had the time held back, and it is the only one that worked.
+  const auto& tried = j["part_count"]["tried"];
+  ASSERT_GE(tried.size(), 2u);
+  EXPECT_EQ(tried.back()["again"], true);
+  EXPECT_EQ(tried.back()["outcome"], "ok");
+  EXPECT_EQ(j["part_count"]["parts"], tried.back()["parts"]);
+  for (size_t i = 0; i + 1 < tried.size(); ++i) {
+    EXPECT_EQ(tried[i]["again"], false);
+    EXPECT_NE(tried[i]["outcome"], "ok");
+  }
+  m.assembly = j;
+}
+
+/// Every part of d/out fits 170 mm on each axis, and the folder passes the verifier as a
+/// user runs it (the part files read back, the layout and the build volume checked).
+void expect_parts_fit_and_verify(const nlohmann::json& j, size_t parts, test::TempDir& d) {
+  ASSERT_EQ(j["parts"].size(), parts);
+  for (const auto& part : j["parts"])
+    for (int a = 0; a < 3; ++a)
+      EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
+  const test::CommandResult r = test::run_interlock({"verify", d.file("out")});
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+}
+
 // The pumpkin at 300 mm into the MINI with no option (issue 9): no grid's counts fit in
 // their shares; its 27 parts at resolution 12 left one boundary voxel, and the fifth of the
 // time held back for that closest attempt splits it. Without the second try the run ends
 // with exit 3.
 TEST(SharedModels, TheClosestAttemptIsTriedAgainWithTheTimeHeldBack) {
-  const std::string dir = test::shared_data_dir();
-  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  if (test::under_sanitizer()) GTEST_SKIP() << "75 s of counted search: the release run has it (15 min under ASan)";
-  test::TempDir d;
-  test::CommandResult r =
-      test::run_interlock({dir + "/models/pumpkin.obj", "--longest", "300", "--printer", "mini", "-o", d.file("out")});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("(ok, again)"), std::string::npos) << r.out;
-  std::ifstream in(d.file("out/assembly.json"));
-  const auto j = nlohmann::json::parse(in);
-  const auto& tried = j["part_count"]["tried"];
-  ASSERT_GE(tried.size(), 2u);
+  MiniRun m;
+  split_into_the_mini("pumpkin.obj", m);
+  if (m.assembly.is_null()) return;  // skipped, or failed above
+  const auto& tried = m.assembly["part_count"]["tried"];
   const auto& last = tried.back();
-  EXPECT_EQ(last["again"], true);
-  EXPECT_EQ(last["outcome"], "ok");
-  EXPECT_EQ(j["part_count"]["parts"], last["parts"]);
   // The count and grid tried again are the ones that came closest before: a failure that
-  // left voxels unattached, and every grid before it failed.
+  // left voxels unattached.
   int first_tries = 0;
   for (size_t i = 0; i + 1 < tried.size(); ++i) {
-    EXPECT_EQ(tried[i]["again"], false);
-    EXPECT_NE(tried[i]["outcome"], "ok");
     if (tried[i]["parts"] == last["parts"] && tried[i]["resolution"] == last["resolution"]) {
       ++first_tries;
       EXPECT_NE(tried[i]["outcome"].get<std::string>().find(kUnattachedPhrase), std::string::npos);
     }
   }
   EXPECT_EQ(first_tries, 1);
-  ASSERT_EQ(j["parts"].size(), last["parts"].get<size_t>());
-  for (const auto& part : j["parts"])
-    for (int a = 0; a < 3; ++a)
-      EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
-  // The folder the second try wrote passes the verifier as a user runs it (the part files
-  // read back, the layout and the build volume checked).
-  r = test::run_interlock({"verify", d.file("out")});
-  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  expect_parts_fit_and_verify(m.assembly, last["parts"].get<size_t>(), m.d);
+}
+
+// The ball at 300 mm into the MINI with no option (issue 9): every grid's climb ends at 32
+// in its time and no attempt comes within 40 voxels, so the held-back time goes to the
+// middle grid's next count, which splits it. Without that the run ends with exit 3.
+TEST(SharedModels, TheMiddleGridClimbsOnWithTheTimeHeldBack) {
+  MiniRun m;
+  split_into_the_mini("ball.off", m);
+  if (m.assembly.is_null()) return;  // skipped, or failed above
+  const auto& tried = m.assembly["part_count"]["tried"];
+  const auto& last = tried.back();
+  EXPECT_EQ(last["resolution"], 18);
+  // Its count is the one after the largest the grid of 18 tried, and no attempt before
+  // it came close enough for a second try of its own.
+  int largest = 0;
+  for (size_t i = 0; i + 1 < tried.size(); ++i) {
+    if (tried[i]["resolution"] == 18) largest = std::max(largest, tried[i]["parts"].get<int>());
+    const std::string outcome = tried[i]["outcome"].get<std::string>();
+    if (outcome.find(kUnattachedPhrase) != std::string::npos) {
+      EXPECT_GT(std::stoi(outcome), kRoomVoxels) << outcome;
+    }
+  }
+  EXPECT_EQ(last["parts"].get<int>(), next_auto_count(largest, PipelineOptions{}.max_auto_parts));
+  expect_parts_fit_and_verify(m.assembly, last["parts"].get<size_t>(), m.d);
 }
 
 }  // namespace

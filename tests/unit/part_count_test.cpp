@@ -19,6 +19,7 @@ std::vector<int> climb(int first, int cap) {
 
 TEST(PartCount, CountsClimbByHalfAsManyAgainUpToTheCap) {
   EXPECT_EQ(climb(4, 30), (std::vector<int>{4, 6, 9, 14, 21, 30}));
+  EXPECT_EQ(climb(4, PipelineOptions{}.max_auto_parts), (std::vector<int>{4, 6, 9, 14, 21, 32, 45}));
   EXPECT_EQ(climb(2, 30), (std::vector<int>{2, 3, 5, 8, 12, 18, 27, 30}));
   EXPECT_EQ(climb(5, 30), (std::vector<int>{5, 8, 12, 18, 27, 30}));
   // The cap (two internal voxels per part, or --parts' automatic maximum) is tried last.
