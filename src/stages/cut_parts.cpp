@@ -123,13 +123,21 @@ void drop_slivers(Checked& c, double sliver_mm3) {
 }
 
 /// The checked, float-rounded result of one method; the defect as the error otherwise.
-Result<Checked> checked(Result<TriMesh> cut, double sliver_mm3) {
+/// `in_pieces`: the result is a clean solid in more than one piece (closed, manifold,
+/// oriented, no degenerate face): the model's shape inside the part, not the arithmetic.
+Result<Checked> checked(Result<TriMesh> cut, double sliver_mm3, bool* in_pieces = nullptr) {
   if (!cut) return cut.error();
   Checked c;
   c.mesh = round_to_float(cut.value());
   if (sliver_mm3 > 0) drop_slivers(c, sliver_mm3);
   const std::string defect = settle_rounded_mesh(c.mesh, c.repairs);
-  if (!defect.empty()) return make_error(ErrorCode::Internal, defect);
+  if (!defect.empty()) {
+    if (in_pieces) {
+      const detail::Topology t = detail::analyze_topology(c.mesh);
+      *in_pieces = t.components > 1 && t.is_closed_manifold_oriented() && t.degenerate_faces == 0;
+    }
+    return make_error(ErrorCode::Internal, defect);
+  }
   return c;
 }
 
@@ -157,19 +165,31 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
   const size_t n = solids.size();
   std::vector<Result<Checked>> results(n, make_error(ErrorCode::Internal, "not cut"));
   std::vector<std::string> methods(n), failures(n);
+  // A clean cut in pieces is the model's shape inside the part (a thin neck leaving its
+  // voxels and coming back), which exact arithmetic cannot join: the slower kernels are
+  // not tried on it (the parts are made again instead). On the 1M-triangle Buddha head,
+  // seed 1, whose parts came out in pieces three times, the failure took 515 s with them
+  // and 275 s without.
+  std::vector<uint8_t> in_pieces(n, 0);
   if (method != CsgMethod::Nef) {
     parallel_for(n, [&](size_t i) {
       const bool exact_first = method == CsgMethod::Epeck;
       for (int attempt = 0; attempt < 2; ++attempt) {
         const bool exact = attempt == 0 ? exact_first : true;
         if (attempt == 1 && method != CsgMethod::Auto) break;
-        results[i] = checked(cgal::corefine_intersection(model, solids[i].mesh, exact), sliver_mm3);
+        bool pieces = false;
+        results[i] = checked(cgal::corefine_intersection(model, solids[i].mesh, exact), sliver_mm3, &pieces);
         if (results[i]) {
           methods[i] = exact ? "epeck" : "epick";
           break;
         }
         failures[i] += std::string(failures[i].empty() ? "" : "; ") + (exact ? "epeck: " : "epick: ") +
                        results[i].error().message;
+        if (pieces) {
+          in_pieces[i] = 1;
+          failures[i] += ", a clean cut in pieces: no other kernel tried";
+          break;
+        }
       }
     });
   }
@@ -178,7 +198,7 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
   std::vector<size_t> left_index;
   if (method == CsgMethod::Auto || method == CsgMethod::Nef)
     for (size_t i = 0; i < n; ++i)
-      if (!results[i]) {
+      if (!results[i] && !in_pieces[i]) {
         left.push_back(&solids[i].mesh);
         left_index.push_back(i);
       }
