@@ -296,6 +296,11 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
       {"peak_rss_kib", r.peak_rss_kib},
       {"warnings", r.warnings},
   };
+  // Where the deformation's time goes (wall seconds, beside the stages').
+  j["timings_s"]["deform_steps"] = {{"remesh", d.seconds_remesh},
+                                    {"move", d.seconds_deform},
+                                    {"resample", d.seconds_resample},
+                                    {"check", d.seconds_check}};
   return j.dump(2);
 }
 

@@ -78,6 +78,12 @@ class Extractor {
         clock_(o.clock ? o.clock : &own_clock_), start_(clock_->seconds()) {
     cells_ = int64_t(dims[0]) * dims[1] * dims[2];
     stamp_.assign(size_t(cells_), 0);
+    // Each cell's coordinates, so that step() and coord() need no division (the search's
+    // inner loops walk neighbours millions of times).
+    xyz_.resize(size_t(cells_));
+    for (int64_t c = 0; c < cells_; ++c)
+      xyz_[size_t(c)] = {int32_t(c % dims[0]), int32_t((c / dims[0]) % dims[1]), int32_t(c / (int64_t(dims[0]) * dims[1]))};
+    stride_ = {1, dims[0], dims[0] * dims[1]};
     const bool reach = o.reach && o.reach->size() == size_t(cells_) && o.build_volume_reach[0] > 0;
     for (int a = 0; a < 3; ++a) limit_[size_t(a)] = reach ? o.build_volume_reach[size_t(a)] : o.build_volume[size_t(a)];
     has_limit_ = limit_[0] > 0;
@@ -126,20 +132,21 @@ class Extractor {
 
  private:
   CellIndex step(CellIndex c, int d) const {
-    int q[3] = {c % dims_[0], (c / dims_[0]) % dims_[1], c / (dims_[0] * dims_[1])};
-    q[d >> 1] += (d & 1) ? -1 : 1;
-    if (q[d >> 1] < 0 || q[d >> 1] >= dims_[size_t(d >> 1)]) return -1;
-    return (q[2] * dims_[1] + q[1]) * dims_[0] + q[0];
+    const int a = d >> 1, v = xyz_[size_t(c)][size_t(a)];
+    if (d & 1) return v == 0 ? -1 : c - stride_[size_t(a)];
+    return v + 1 >= dims_[size_t(a)] ? -1 : c + stride_[size_t(a)];
   }
   bool in_r(CellIndex c) const { return c >= 0 && label_[size_t(c)] == 0; }
   /// Whether cells whose boxes unite to `b` fit the build volume (always without one).
   bool fits(const MaterialBox& b) const { return !has_limit_ || fits_build_volume(b, limit_, slack_); }
-  int coord(CellIndex c, int a) const {
-    return a == 0 ? c % dims_[0] : a == 1 ? (c / dims_[0]) % dims_[1] : c / (dims_[0] * dims_[1]);
-  }
+  int coord(CellIndex c, int a) const { return xyz_[size_t(c)][size_t(a)]; }
   /// Voxels by which the remainder minus the piece overshoots the build volume (sorted
   /// extents against sorted limits, summed); 0 without a build volume.
   double box_excess(const std::vector<uint8_t>& in_piece) const;
+  /// The same for a candidate of the current level, right after accessibility(): from the
+  /// remainder's cells sorted by each face of their boxes (extreme_), not a grid scan.
+  double candidate_box_excess(const std::vector<uint8_t>& in_piece) const;
+  double excess_of(const MaterialBox& b) const;
   /// Whether c lies on a face of the remainder's box (as of the last accessibility()).
   bool on_box_face(CellIndex c) const;
   /// A remainder cell (not in the piece) right next to the piece along e, or -1: the
@@ -266,6 +273,8 @@ class Extractor {
   void next_candidates(const std::vector<Piece>& pieces, int64_t target, std::vector<Candidate>& out);
 
   std::array<int, 3> dims_;
+  std::vector<std::array<int32_t, 3>> xyz_;  // per cell: x, y, z
+  std::array<CellIndex, 3> stride_{0, 0, 0};
   const std::vector<uint8_t>& domain_;
   ExtractOptions o_;
   Rng rng_;
@@ -273,6 +282,9 @@ class Extractor {
   std::vector<int16_t> label_;
   std::vector<float> acc_;
   std::array<int, 3> r_lo_{0, 0, 0}, r_hi_{0, 0, 0};  // the remainder's box
+  // As of the last accessibility(): the remainder's cells with a box, sorted by lo.x,
+  // hi.x, lo.y, hi.y, lo.z, hi.z, each from its extreme inwards.
+  std::array<std::vector<CellIndex>, 6> extreme_;
   std::vector<MaterialBox> box_;  // per cell: what it adds to its part's box (voxel units)
   std::array<double, 3> limit_{0, 0, 0};  // the build volume, voxel units
   bool has_limit_ = false;
@@ -285,6 +297,7 @@ class Extractor {
   std::vector<uint8_t> swept_;  // stranded_cells(): 1 in the sweep, 2 joined
   std::array<std::vector<CellIndex>, 6> join_queue_;  // neighbours_joined(): one search per neighbour
   std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights
+  std::vector<CellIndex> ray_scratch_;  // expand(): a frontier cell's ray
   SearchClock own_clock_;
   SearchClock* clock_;
   double start_ = 0;

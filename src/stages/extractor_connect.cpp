@@ -29,7 +29,7 @@ int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>
   // Constant-time first: are the neighbours joined inside the 3x3x3 block? The block's
   // live cells as bits (index (z+1)*9 + (y+1)*3 + (x+1)), flooded from the first neighbour.
   {
-    const int x0 = c % dims_[0], y0 = (c / dims_[0]) % dims_[1], z0 = c / (dims_[0] * dims_[1]);
+    const int x0 = coord(c, 0), y0 = coord(c, 1), z0 = coord(c, 2);
     uint32_t alive = 0;
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
@@ -40,7 +40,7 @@ int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>
           if (in_r(q) && !removed[size_t(q)]) alive |= 1u << ((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1));
         }
     auto bit_of = [&](CellIndex q) {
-      const int dx = q % dims_[0] - x0, dy = (q / dims_[0]) % dims_[1] - y0, dz = q / (dims_[0] * dims_[1]) - z0;
+      const int dx = coord(q, 0) - x0, dy = coord(q, 1) - y0, dz = coord(q, 2) - z0;
       return 1u << ((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1));
     };
     // Face neighbours within the block, per bit.

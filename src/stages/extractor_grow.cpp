@@ -202,7 +202,8 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
     en.fresh.clear();
     set_w(en, 0);
     if (in_piece[size_t(en.u)]) return;
-    std::vector<CellIndex> s{en.u};
+    std::vector<CellIndex>& s = ray_scratch_;  // kept: no allocation per refresh
+    s.assign(1, en.u);
     ray(en.u, d, s);
     double sum = 0;
     for (CellIndex c : s) {
@@ -332,15 +333,23 @@ bool Extractor::local_test(const std::vector<Piece>& pieces, const std::vector<C
     return -1;
   };
   // adj[dir][a][b]: moving a along dir hits b. Every edge has an end in a group piece or
-  // the candidate (the rest is one node), so only their cells are visited.
-  std::vector<uint8_t> adj(size_t(6 * nodes * nodes), 0);
+  // the candidate (the rest is one node), so only their cells are visited. Up to 32 nodes
+  // (group sizes up to 32) as bit rows, searched by bit operations; else as bytes.
+  const bool bits = nodes <= 32;
+  std::array<uint32_t, 6 * 32> rows{};
+  std::vector<uint8_t> adj(bits ? 0 : size_t(6 * nodes * nodes), 0);
   auto visit = [&](CellIndex c) {
     const int a = node_of(c);
     for (int dir = 0; dir < 6; ++dir) {
       const int b = node_of(step(c, dir));
       if (b < 0 || b == a) continue;
-      adj[size_t((dir * nodes + a) * nodes + b)] = 1;
-      adj[size_t(((dir ^ 1) * nodes + b) * nodes + a)] = 1;
+      if (bits) {
+        rows[size_t(dir * 32 + a)] |= 1u << b;
+        rows[size_t((dir ^ 1) * 32 + b)] |= 1u << a;
+      } else {
+        adj[size_t((dir * nodes + a) * nodes + b)] = 1;
+        adj[size_t(((dir ^ 1) * nodes + b) * nodes + a)] = 1;
+      }
     }
   };
   for (CellIndex c : piece) visit(c);
@@ -351,6 +360,20 @@ bool Extractor::local_test(const std::vector<Piece>& pieces, const std::vector<C
   }
   clock_->add(visited);
   // Every direction, the exit d included: along d the previous piece still blocks.
+  if (bits) {
+    for (int dir = 0; dir < 6; ++dir) {
+      uint32_t seen = 1u << (nodes - 2), frontier = seen;
+      while (frontier) {
+        const int a = __builtin_ctz(frontier);
+        frontier &= frontier - 1;
+        const uint32_t add = rows[size_t(dir * 32 + a)] & ~seen;
+        seen |= add;
+        frontier |= add;
+      }
+      if (!(seen >> (nodes - 1) & 1u)) return false;
+    }
+    return true;
+  }
   for (int dir = 0; dir < 6; ++dir) {
     std::vector<uint8_t> seen(size_t(nodes), 0);
     std::vector<int> queue{nodes - 2};
@@ -382,6 +405,22 @@ void Extractor::accessibility() {
         r_lo_[size_t(a)] = std::min(r_lo_[size_t(a)], q);
         r_hi_[size_t(a)] = std::max(r_hi_[size_t(a)], q);
       }
+  if (!has_limit_) return;
+  // The remainder's cells by each face of their boxes, for candidate_box_excess().
+  std::vector<CellIndex> all;
+  for (int64_t c = 0; c < cells_; ++c)
+    if (remainder[size_t(c)] && !box_[size_t(c)].empty()) all.push_back(CellIndex(c));
+  for (int f = 5; f >= 0; --f) {
+    const int a = f >> 1;
+    extreme_[size_t(f)] = all;
+    std::vector<CellIndex>& order = extreme_[size_t(f)];
+    if (f & 1)
+      std::sort(order.begin(), order.end(),
+                [&](CellIndex p, CellIndex q) { return box_[size_t(p)].hi[a] > box_[size_t(q)].hi[a]; });
+    else
+      std::sort(order.begin(), order.end(),
+                [&](CellIndex p, CellIndex q) { return box_[size_t(p)].lo[a] < box_[size_t(q)].lo[a]; });
+  }
 }
 
 }  // namespace interlock::detail

@@ -91,7 +91,7 @@ void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
     // A key whose sweep strands attached-later material is no key: only the key could
     // take that material, and it does not touch it.
     if (stranded_cells(piece, in_piece, d1) > 0) continue;
-    const double sc = score(piece, in_piece, box_excess(in_piece));
+    const double sc = score(piece, in_piece, candidate_box_excess(in_piece));
     out.push_back({{std::move(piece), d1}, sc});
   }
   // With a build volume the keys are ranked too (the box comes first); without one they
@@ -215,7 +215,7 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
         if (!local_test(pieces, piece, in_piece)) return;
         // Before the base: what remains is the last part, so it must fit as well (or miss by
         // so little that repair_base can gather it).
-        const double excess = box_excess(in_piece);
+        const double excess = candidate_box_excess(in_piece);
         if (last_cut && excess > knobs.near_excess) return;
         const double sc = score(piece, in_piece, excess) + knobs.size_weight * std::abs(double(int64_t(piece.size()) - target)) +
                           knobs.strand_weight * double(stranded_cells(piece, in_piece, d));

@@ -77,12 +77,17 @@ void visit_fitting_windows(const std::array<int, 3>& dims, const std::vector<uin
     return end;
   };
   std::array<int, 3> order{0, 1, 2};
+  // An order whose widths per axis an earlier one had gives the same windows again (all
+  // six orders of a cube): skipped.
+  std::vector<std::array<double, 3>> widths_done;
   do {
+    std::array<double, 3> widths;
+    for (int a = 0; a < 3; ++a) widths[size_t(a)] = limit[size_t(order[size_t(a)])] - slack;  // as fits_build_volume
+    if (std::find(widths_done.begin(), widths_done.end(), widths) != widths_done.end()) continue;
+    widths_done.push_back(widths);
     std::array<std::vector<int>, 3> end;
-    for (int a = 0; a < 3; ++a) {
-      const double w = limit[size_t(order[size_t(a)])] - slack;  // as fits_build_volume
-      for (int q = 0; q < dims[size_t(a)]; ++q) end[size_t(a)].push_back(longest(a, q, w));
-    }
+    for (int a = 0; a < 3; ++a)
+      for (int q = 0; q < dims[size_t(a)]; ++q) end[size_t(a)].push_back(longest(a, q, widths[size_t(a)]));
     for (int z = 0; z < nz; ++z)
       for (int y = 0; y < ny; ++y)
         for (int x = 0; x < nx; ++x) {
