@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <optional>
 
 #include "detail/sha256.h"
@@ -265,6 +266,11 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   //    A placement whose deformation would fold the surface is replaced by the next
   //    seed's grid (twice at most), with a warning.
   r.input_mesh = loaded.mesh;
+  // 6, begun now: mesh saliency reads only the checked input (r.input_mesh, unchanged from
+  // here on), so it runs beside the deformation, which is mostly one core's work; step 6
+  // waits for it. (The future's destructor waits too, on every early return.)
+  std::future<MeshSaliency> saliency_job =
+      std::async(std::launch::async, [&r, &options] { return compute_mesh_saliency(r.input_mesh, options.saliency); });
   auto deformed_or = deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample);
   GridOptions grid_options = options.grid;
   for (int retry = 1; retry <= 2 && !deformed_or && deformed_or.error().code == ErrorCode::GeometryFailure; ++retry) {
@@ -303,7 +309,8 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   done("classify");
 
   // 6. Mesh saliency (Lee et al. 2005) on the input, and the saliency connection graph.
-  r.saliency = compute_mesh_saliency(r.input_mesh, options.saliency);
+  //    The stage's time is what the run waits for it here.
+  r.saliency = saliency_job.get();
   r.saliency_graph = build_saliency_graph(r.grid, r.classes, r.input_mesh.vertices, r.saliency.per_vertex);
   r.saliency_edges = int64_t(r.saliency_graph.edges.size());
   for (const SaliencyEdge& e : r.saliency_graph.edges) r.strong_saliency_edges += e.strength > 0.25f;

@@ -3,6 +3,7 @@
 // Callers see interlock types only; the results are not checked here (the cut stage does).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "interlock/mesh.h"
@@ -15,6 +16,23 @@ namespace interlock::cgal {
 /// ErrorCode::Internal naming the reason: an input self-intersects near the cut, or the
 /// result would not be a 2-manifold (CGAL 5.5 returns false then).
 Result<TriMesh> corefine_intersection(const TriMesh& model, const TriMesh& solid, bool exact);
+
+/// The model prepared for many cuts: its Epick mesh is built once and each cut corefines a
+/// copy of it (building a surface mesh face by face costs more than copying one). The
+/// results are corefine_intersection's. `model` must outlive this; intersect() may be
+/// called from several threads at once.
+class CorefineModel {
+ public:
+  explicit CorefineModel(const TriMesh& model);
+  ~CorefineModel();
+  CorefineModel(const CorefineModel&) = delete;
+  CorefineModel& operator=(const CorefineModel&) = delete;
+  Result<TriMesh> intersect(const TriMesh& solid, bool exact) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// model ∩ solid for every solid with Nef_polyhedron_3<Epeck> (the model's Nef built once),
 /// triangulated and rounded to double. One result per solid, in order.

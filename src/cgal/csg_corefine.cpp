@@ -6,6 +6,7 @@
 
 #include <array>
 #include <exception>
+#include <memory>
 #include <string>
 
 #include "cgal/csg.h"
@@ -47,12 +48,11 @@ TriMesh from_mesh(const Mesh& m) {
   return out;
 }
 
-template <class Kernel>
-Result<TriMesh> intersect(const TriMesh& model, const TriMesh& solid) {
-  using Mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
-  Mesh a, b, out;
-  if (!to_mesh(model, a) || !to_mesh(solid, b))
-    return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
+/// a ∩ solid, where `a` is the model's mesh (corefinement changes it: a copy per cut).
+template <class Mesh>
+Result<TriMesh> intersect_mesh(Mesh& a, const TriMesh& solid) {
+  Mesh b, out;
+  if (!to_mesh(solid, b)) return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
   try {
     if (!PMP::corefine_and_compute_intersection(a, b, out, PMP::parameters::throw_on_self_intersection(true)))
       return make_error(ErrorCode::Internal, "the intersection would not be a 2-manifold");
@@ -64,11 +64,40 @@ Result<TriMesh> intersect(const TriMesh& model, const TriMesh& solid) {
   return from_mesh(out);
 }
 
+template <class Kernel>
+Result<TriMesh> intersect(const TriMesh& model, const TriMesh& solid) {
+  CGAL::Surface_mesh<typename Kernel::Point_3> a;
+  if (!to_mesh(model, a)) return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
+  return intersect_mesh(a, solid);
+}
+
+using EpickMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+
 }  // namespace
 
 Result<TriMesh> corefine_intersection(const TriMesh& model, const TriMesh& solid, bool exact) {
   if (exact) return intersect<CGAL::Exact_predicates_exact_constructions_kernel>(model, solid);
   return intersect<CGAL::Exact_predicates_inexact_constructions_kernel>(model, solid);
+}
+
+struct CorefineModel::Impl {
+  const TriMesh* model = nullptr;
+  EpickMesh mesh;  // built once; each cut corefines a copy (a copy is an array copy, a build is not)
+  bool manifold = false;
+};
+
+CorefineModel::CorefineModel(const TriMesh& model) : impl_(std::make_unique<Impl>()) {
+  impl_->model = &model;
+  impl_->manifold = to_mesh(model, impl_->mesh);
+}
+
+CorefineModel::~CorefineModel() = default;
+
+Result<TriMesh> CorefineModel::intersect(const TriMesh& solid, bool exact) const {
+  if (exact) return corefine_intersection(*impl_->model, solid, true);
+  if (!impl_->manifold) return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
+  EpickMesh a(impl_->mesh);
+  return intersect_mesh(a, solid);
 }
 
 }  // namespace interlock::cgal

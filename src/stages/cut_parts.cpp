@@ -172,13 +172,14 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
   // and 275 s without.
   std::vector<uint8_t> in_pieces(n, 0);
   if (method != CsgMethod::Nef) {
+    const cgal::CorefineModel prepared(model);
     parallel_for(n, [&](size_t i) {
       const bool exact_first = method == CsgMethod::Epeck;
       for (int attempt = 0; attempt < 2; ++attempt) {
         const bool exact = attempt == 0 ? exact_first : true;
         if (attempt == 1 && method != CsgMethod::Auto) break;
         bool pieces = false;
-        results[i] = checked(cgal::corefine_intersection(model, solids[i].mesh, exact), sliver_mm3, &pieces);
+        results[i] = checked(prepared.intersect(solids[i].mesh, exact), sliver_mm3, &pieces);
         if (results[i]) {
           methods[i] = exact ? "epeck" : "epick";
           break;
