@@ -11,22 +11,20 @@
 
 namespace interlock::cgal {
 
-/// model ∩ solid by PMP::corefine_and_compute_intersection with throw_on_self_intersection.
-/// `exact` selects Epeck (results rounded to double) instead of Epick. Fails with
-/// ErrorCode::Internal naming the reason: an input self-intersects near the cut, or the
-/// result would not be a 2-manifold (CGAL 5.5 returns false then).
-Result<TriMesh> corefine_intersection(const TriMesh& model, const TriMesh& solid, bool exact);
-
-/// The model prepared for many cuts: its Epick mesh is built once and each cut corefines a
-/// copy of it (building a surface mesh face by face costs more than copying one). The
-/// results are corefine_intersection's. `model` must outlive this; intersect() may be
-/// called from several threads at once.
+/// The model prepared for many cuts by PMP::corefine_and_compute_intersection with
+/// throw_on_self_intersection: its Epick mesh is built once and each cut corefines a copy
+/// of it (building a surface mesh face by face costs more than copying one). `model` must
+/// outlive this; intersect() may be called from several threads at once.
 class CorefineModel {
  public:
   explicit CorefineModel(const TriMesh& model);
   ~CorefineModel();
   CorefineModel(const CorefineModel&) = delete;
   CorefineModel& operator=(const CorefineModel&) = delete;
+  /// model ∩ solid; `exact` selects Epeck (the model's mesh built for the call, results
+  /// rounded to double) instead of Epick. Fails with ErrorCode::Internal naming the reason:
+  /// an input self-intersects near the cut, or the result would not be a 2-manifold (CGAL
+  /// 5.5 returns false then).
   Result<TriMesh> intersect(const TriMesh& solid, bool exact) const;
 
  private:

@@ -65,7 +65,7 @@ Result<TriMesh> intersect_mesh(Mesh& a, const TriMesh& solid) {
 }
 
 template <class Kernel>
-Result<TriMesh> intersect(const TriMesh& model, const TriMesh& solid) {
+Result<TriMesh> intersect_model(const TriMesh& model, const TriMesh& solid) {
   CGAL::Surface_mesh<typename Kernel::Point_3> a;
   if (!to_mesh(model, a)) return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
   return intersect_mesh(a, solid);
@@ -74,11 +74,6 @@ Result<TriMesh> intersect(const TriMesh& model, const TriMesh& solid) {
 using EpickMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
 
 }  // namespace
-
-Result<TriMesh> corefine_intersection(const TriMesh& model, const TriMesh& solid, bool exact) {
-  if (exact) return intersect<CGAL::Exact_predicates_exact_constructions_kernel>(model, solid);
-  return intersect<CGAL::Exact_predicates_inexact_constructions_kernel>(model, solid);
-}
 
 struct CorefineModel::Impl {
   const TriMesh* model = nullptr;
@@ -94,7 +89,7 @@ CorefineModel::CorefineModel(const TriMesh& model) : impl_(std::make_unique<Impl
 CorefineModel::~CorefineModel() = default;
 
 Result<TriMesh> CorefineModel::intersect(const TriMesh& solid, bool exact) const {
-  if (exact) return corefine_intersection(*impl_->model, solid, true);
+  if (exact) return intersect_model<CGAL::Exact_predicates_exact_constructions_kernel>(*impl_->model, solid);
   if (!impl_->manifold) return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
   EpickMesh a(impl_->mesh);
   return intersect_mesh(a, solid);
