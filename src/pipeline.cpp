@@ -141,8 +141,9 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
     if (r) return r;  // its counts_tried has the coarser grids' counts first
     // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
     // limit (the clearance, the lattice) ends the search with what the coarser one said.
+    // An internal error is a bug and says so, whichever grid met it.
     if (r.error().code != ErrorCode::NoSolution) {
-      if (g == 0) return r.error();
+      if (g == 0 || r.error().code == ErrorCode::Internal) return r.error();
       break;
     }
     why += (why.empty() ? "" : "; ") + ("resolution " + std::to_string(o.grid.resolution) + ": " + without_advice(r.error().message));

@@ -6,6 +6,8 @@
 
 #include "interlock/pipeline.h"
 
+#include "io/three_mf.h"
+
 namespace interlock {
 
 std::string part_file_name(int rank, int part_count) {
@@ -81,15 +83,16 @@ Status place_parts_for_print(PipelineResult& r, const PipelineOptions& options) 
     r.part_files.push_back(part_file_name(k, layout.part_count));
   }
   // Print poses: each part turned (axis-aligned) to rest on its largest flat face, on the
-  // bed's corner, within the build volume; checked as its STL will hold it.
+  // bed's corner, within the build volume; rounded to what parts.3mf can hold (float32 on
+  // a grid of about 1e-5 mm, which print/part_NN.stl then holds too) and checked so.
   r.print_poses.clear();
   for (int k = 1; k <= layout.part_count; ++k) {
     PrintPose pose = orient_for_print(r.cut.parts[size_t(k - 1)].mesh, options.build_volume_mm);
     if (!pose.fits)
       return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " fits the build volume in no print pose");
-    pose.mesh = round_to_float(pose.mesh);
+    pose.mesh = round_to_float(pose.mesh, io::three_mf_coordinate);
     int repairs = 0;
-    const std::string defect = settle_rounded_mesh(pose.mesh, repairs);
+    const std::string defect = settle_rounded_mesh(pose.mesh, repairs, io::three_mf_coordinate);
     if (!defect.empty())
       return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " in its print pose: " + defect);
     r.cut.rounding_repairs += repairs;
@@ -100,6 +103,10 @@ Status place_parts_for_print(PipelineResult& r, const PipelineOptions& options) 
     std::vector<Box3> boxes;
     for (const PrintPose& pose : r.print_poses) boxes.push_back(bounding_box(pose.mesh.vertices));
     r.plates = arrange_plates(boxes, options.build_volume_mm);
+    // As parts.3mf can hold them (six significant digits): a part moves by at most 0.005 mm
+    // on plates beyond 1000 mm, far less than the gap between parts.
+    for (PlatePlacement& placed : r.plates.parts)
+      for (int a = 0; a < 3; ++a) placed.offset[a] = io::three_mf_translation(placed.offset[a]);
   }
   return Ok{};
 }

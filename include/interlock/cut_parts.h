@@ -45,15 +45,19 @@ struct CutReport {
 /// What is wrong with a part mesh as a printable solid; empty when nothing.
 std::string part_mesh_defect(const TriMesh& mesh);
 
-/// Rounds every coordinate to float32 and merges vertices that then coincide; drops faces
-/// that lose a corner in the merge.
-TriMesh round_to_float(const TriMesh& mesh);
+/// How a file stores one coordinate. nullptr: float32 (STL). A rounding must give float32
+/// values it maps to themselves (io::three_mf_coordinate: what parts.3mf stores).
+using CoordinateRounding = float (*)(double);
 
-/// A float32-rounded mesh made fit for an STL file: checked (part_mesh_defect), folds the
-/// rounding made repaired locally (counted in `repairs`) and checked again; a clean mesh's
-/// vertices are then numbered by first use (renumber_by_first_use). The remaining defect,
-/// empty when clean.
-std::string settle_rounded_mesh(TriMesh& mesh, int& repairs);
+/// Rounds every coordinate (float32 unless `round` says otherwise) and merges vertices that
+/// then coincide; drops faces that lose a corner in the merge.
+TriMesh round_to_float(const TriMesh& mesh, CoordinateRounding round = nullptr);
+
+/// A rounded mesh made fit for its file: checked (part_mesh_defect), folds the rounding
+/// made repaired locally (counted in `repairs`), rounded the same way and checked again; a
+/// clean mesh's vertices are then numbered by first use (renumber_by_first_use). The
+/// remaining defect, empty when clean.
+std::string settle_rounded_mesh(TriMesh& mesh, int& repairs, CoordinateRounding round = nullptr);
 
 /// `sliver_mm3`: a cut that falls apart into one piece and crumbs smaller than this (a thin
 /// fin of the model clipped at a seam) keeps the piece; the crumbs are counted in the

@@ -5,7 +5,10 @@
 #include <Model/COM/NMR_DLLInterfaces.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 
 namespace interlock::io {
@@ -36,7 +39,89 @@ std::string uuid_for(unsigned kind, unsigned index) {
   return b;
 }
 
+/// The file read back holds what was written (three_mf_bytes' contract).
+Status check_read_back(const std::string& bytes, const std::vector<ThreeMfObject>& objects) {
+  auto wrong = [](const std::string& what) { return make_error(ErrorCode::Internal, "3MF: " + what); };
+  auto back = read_three_mf_bytes(bytes, "parts.3mf");
+  if (!back) return wrong("the file written does not read back (" + back.error().message + ")");
+  if (back.value().size() != objects.size()) return wrong("the file written reads back with another number of objects");
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const ThreeMfObject &o = objects[i], &b = back.value()[i];
+    if (b.name != o.name || b.mesh.triangles != o.mesh.triangles || b.mesh.vertices.size() != o.mesh.vertices.size())
+      return wrong("object '" + o.name + "' reads back with another name or other triangles");
+    for (size_t k = 0; k < o.mesh.vertices.size(); ++k)
+      for (int a = 0; a < 3; ++a) {
+        const float written = float(o.mesh.vertices[k][a]), read = float(b.mesh.vertices[k][a]);
+        if (std::memcmp(&written, &read, sizeof written) != 0) {
+          char detail[160];
+          std::snprintf(detail, sizeof detail, "vertex %zu of '%s' reads back as %.9g, not %.9g (not rounded with three_mf_coordinate)",
+                        k, o.name.c_str(), double(read), double(written));
+          return wrong(detail);
+        }
+      }
+    for (int a = 0; a < 3; ++a)
+      if (float(b.translation[a]) != float(o.translation[a]))
+        return wrong("object '" + o.name + "' reads back at another place (not rounded with three_mf_translation)");
+  }
+  return Ok{};
+}
+
 }  // namespace
+
+namespace {
+
+/// lib3mf's text for a vertex coordinate f >= 0 (NMR_ModelWriterNode100_Mesh::putFloat):
+/// the float32 product f * 1e6 truncated to an integer, printed with six decimals.
+int64_t written_millionths(float f) {
+  const volatile float scaled = f * 1000000.0f;
+  return int64_t(scaled);
+}
+
+/// What lib3mf's reader (NMR_ModelReaderNode100_Vertex: strtof) makes of k / 1e6, k >= 0.
+float read_millionths(int64_t k) {
+  // k / 1e6 rounded to double, then to float, is strtof's result unless the double lies
+  // exactly halfway between two floats (then the double rounding may differ): ask strtof.
+  const double d = double(k) / 1e6;
+  const float y = float(d);
+  if (double(y) != d) {
+    const float other = std::nextafter(y, d > double(y) ? INFINITY : -INFINITY);
+    if (d == (double(y) + double(other)) / 2) {
+      char text[40];
+      std::snprintf(text, sizeof text, "%lld.%06lld", (long long)(k / 1000000), (long long)(k % 1000000));
+      return std::strtof(text, nullptr);
+    }
+  }
+  return y;
+}
+
+}  // namespace
+
+float three_mf_coordinate(double v) {
+  // Not every float survives: the writer truncates, so a float just below k / 1e6 comes back
+  // as (k - 1) / 1e6, and above 16.7 mm the product only holds multiples of 2, 4, 8, ...
+  // A value survives when the text it is written as reads back as itself; the one returned
+  // is the float itself when it survives, else the surviving value of the nearest text.
+  const float f = float(v);
+  if (f == 0.0f || !std::isfinite(f)) return f == 0.0f ? 0.0f : f;
+  const float a = std::fabs(f);
+  const float sign = f < 0 ? -1.0f : 1.0f;
+  const int64_t own = written_millionths(a);
+  if (own > 0 && read_millionths(own) == a) return sign * a;
+  const int64_t centre = std::llround(double(a) * 1e6);
+  for (int64_t step = 0; step <= 64; ++step)
+    for (const int64_t k : {centre - step, centre + step}) {
+      if (k <= 0) continue;
+      const float y = read_millionths(k);
+      if (written_millionths(y) == k) return sign * y;
+    }
+  return f;  // none near (not seen): three_mf_bytes' read-back check then says so
+}
+
+float three_mf_translation(double t) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%g", double(float(t)));  // std::ostream << float, precision 6
+  return std::strtof(text, nullptr);
+}
 
 Result<std::string> three_mf_bytes(const std::vector<ThreeMfObject>& objects) {
   Handle model;
@@ -85,20 +170,18 @@ Result<std::string> three_mf_bytes(const std::vector<ThreeMfObject>& objects) {
   std::string bytes(size_t(size), '\0');
   if (NMR::lib3mf_writer_writetobuffer(writer.p, reinterpret_cast<BYTE*>(bytes.data()), size) != LIB3MF_OK)
     return fail("write", writer.p);
+  if (Status st = check_read_back(bytes, objects); !st) return st.error();
   return bytes;
 }
 
-Result<std::vector<ThreeMfObject>> read_three_mf(const std::string& path) {
-  auto bad = [&](const std::string& what) { return make_error(ErrorCode::InvalidInput, path + ": " + what); };
-  Handle model, reader, items;
-  if (NMR::lib3mf_createmodel(reinterpret_cast<NMR::PLib3MFModel**>(&model.p)) != LIB3MF_OK)
-    return make_error(ErrorCode::Internal, "3MF: lib3mf_createmodel failed");
-  if (NMR::lib3mf_model_queryreader(model.p, "3mf", reinterpret_cast<NMR::PLib3MFModelReader**>(&reader.p)) != LIB3MF_OK)
-    return bad("no 3MF reader: " + last_error(model.p));
-  if (NMR::lib3mf_reader_readfromfileutf8(reader.p, path.c_str()) != LIB3MF_OK)
-    return bad("unreadable 3MF: " + last_error(reader.p));
-  if (NMR::lib3mf_model_getbuilditems(model.p, reinterpret_cast<NMR::PLib3MFModelBuildItemIterator**>(&items.p)) != LIB3MF_OK)
-    return bad("no build items: " + last_error(model.p));
+namespace {
+
+/// Every build item of a model that a reader has filled.
+Result<std::vector<ThreeMfObject>> build_items(NMR::PLib3MFBase* model, const std::string& source) {
+  auto bad = [&](const std::string& what) { return make_error(ErrorCode::InvalidInput, source + ": " + what); };
+  Handle items;
+  if (NMR::lib3mf_model_getbuilditems(model, reinterpret_cast<NMR::PLib3MFModelBuildItemIterator**>(&items.p)) != LIB3MF_OK)
+    return bad("no build items: " + last_error(model));
   std::vector<ThreeMfObject> out;
   for (;;) {
     BOOL more = false;
@@ -139,6 +222,37 @@ Result<std::vector<ThreeMfObject>> read_three_mf(const std::string& path) {
     out.push_back(std::move(o));
   }
   return out;
+}
+
+/// A model and its 3MF reader.
+struct ReadingModel {
+  Handle model, reader;
+  Status open(const std::string& source) {
+    if (NMR::lib3mf_createmodel(reinterpret_cast<NMR::PLib3MFModel**>(&model.p)) != LIB3MF_OK)
+      return make_error(ErrorCode::Internal, "3MF: lib3mf_createmodel failed");
+    if (NMR::lib3mf_model_queryreader(model.p, "3mf", reinterpret_cast<NMR::PLib3MFModelReader**>(&reader.p)) != LIB3MF_OK)
+      return make_error(ErrorCode::InvalidInput, source + ": no 3MF reader: " + last_error(model.p));
+    return Ok{};
+  }
+};
+
+}  // namespace
+
+Result<std::vector<ThreeMfObject>> read_three_mf(const std::string& path) {
+  ReadingModel m;
+  if (Status st = m.open(path); !st) return st.error();
+  if (NMR::lib3mf_reader_readfromfileutf8(m.reader.p, path.c_str()) != LIB3MF_OK)
+    return make_error(ErrorCode::InvalidInput, path + ": unreadable 3MF: " + last_error(m.reader.p));
+  return build_items(m.model.p, path);
+}
+
+Result<std::vector<ThreeMfObject>> read_three_mf_bytes(const std::string& bytes, const std::string& source) {
+  ReadingModel m;
+  if (Status st = m.open(source); !st) return st.error();
+  std::vector<BYTE> buffer(bytes.begin(), bytes.end());
+  if (NMR::lib3mf_reader_readfrombuffer(m.reader.p, buffer.data(), ULONG64(buffer.size())) != LIB3MF_OK)
+    return make_error(ErrorCode::InvalidInput, source + ": unreadable 3MF: " + last_error(m.reader.p));
+  return build_items(m.model.p, source);
 }
 
 }  // namespace interlock::io

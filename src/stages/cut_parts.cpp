@@ -44,13 +44,13 @@ double to_float32(double v) {
 
 }  // namespace
 
-TriMesh round_to_float(const TriMesh& mesh) {
+TriMesh round_to_float(const TriMesh& mesh, CoordinateRounding round) {
   TriMesh out;
   std::map<std::array<float, 3>, int32_t> index;
   std::vector<int32_t> remap(mesh.vertices.size());
   for (size_t v = 0; v < mesh.vertices.size(); ++v) {
     const Vec3& p = mesh.vertices[v];
-    const Vec3 q{to_float32(p.x), to_float32(p.y), to_float32(p.z)};
+    const Vec3 q = round ? Vec3{round(p.x), round(p.y), round(p.z)} : Vec3{to_float32(p.x), to_float32(p.y), to_float32(p.z)};
     const std::array<float, 3> key{float(q.x), float(q.y), float(q.z)};
     auto [it, inserted] = index.emplace(key, int32_t(out.vertices.size()));
     if (inserted) out.vertices.push_back(q);
@@ -143,16 +143,16 @@ Result<Checked> checked(Result<TriMesh> cut, double sliver_mm3, bool* in_pieces 
 
 }  // namespace
 
-std::string settle_rounded_mesh(TriMesh& mesh, int& repairs) {
+std::string settle_rounded_mesh(TriMesh& mesh, int& repairs, CoordinateRounding round) {
   std::string defect = part_mesh_defect(mesh);
   // Rounding to float32 can fold a needle triangle of the cut (edges of a micrometre, its
   // apex almost on the opposite edge) over its neighbour. CGAL's local repair removes the
   // fold and refills the patch (a few faces, well below a tenth of a millimetre); the
   // result is rounded and checked again.
-  for (int round = 0; round < 2 && defect == "self-intersecting"; ++round) {
+  for (int pass = 0; pass < 2 && defect == "self-intersecting"; ++pass) {
     auto repaired = cgal::repair_self_intersections(mesh);
     if (!repaired) break;
-    mesh = round_to_float(repaired.value().mesh);
+    mesh = round_to_float(repaired.value().mesh, round);
     ++repairs;
     defect = part_mesh_defect(mesh);
   }

@@ -1,8 +1,10 @@
 // Plates for parts.3mf: exact counts on constructed footprints, and on random ones every
 // part inside its plate's bed, none overlapping another (with the gap); and the 3MF file
-// read back through lib3mf: names, meshes and translations as written, bytes repeatable.
+// read back through lib3mf: names, meshes and translations as written, bytes repeatable;
+// coordinates and translations rounded for 3MF survive bit for bit, others are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "interlock/arrange_plates.h"
@@ -139,6 +141,53 @@ TEST(ThreeMf, WrittenObjectsReadBackExactlyAndTheBytesRepeat) {
   auto junk = io::read_three_mf(d.file("junk.3mf"));
   ASSERT_FALSE(junk);
   EXPECT_NE(junk.error().message.find("unreadable 3MF"), std::string::npos);
+}
+
+// lib3mf 1.8 truncates f * 1e6f when it writes a coordinate, so not every float comes back:
+// 4.14077282f is written as 4.140772 and read as 4.14077187f (seen on a duck part). Values
+// from three_mf_coordinate, at every scale a print pose has, do come back, bit for bit.
+TEST(ThreeMf, RoundedCoordinatesSurviveAndOthersAreRefused) {
+  Rng rng(8);
+  TriMesh m;
+  size_t moved = 0;
+  double worst = 0;
+  for (int i = 0; i < 30000; ++i) {
+    const double magnitude = std::pow(10.0, rng.uniform(-4, std::log10(400.0)));
+    const double x = rng.below(8) == 0 ? -magnitude : magnitude;
+    const float q = io::three_mf_coordinate(x);
+    ASSERT_EQ(io::three_mf_coordinate(q), q) << x;  // a rounded value stays
+    // Near the text's grid step at |x| (1e-6 below 16.7 mm, the float product's above).
+    const double step = std::max(1e-6, std::abs(x) * 2.5e-7);
+    worst = std::max(worst, std::abs(double(q) - x) / step);
+    moved += double(q) != double(float(x));
+    m.vertices.push_back({q, double(io::three_mf_coordinate(x * 0.5)), double(io::three_mf_coordinate(x + 7))});
+    if (i >= 2) m.triangles.push_back({int32_t(i - 2), int32_t(i - 1), int32_t(i)});
+  }
+  std::printf("worst move %.3f grid steps\n", worst);
+  EXPECT_LE(worst, 8);
+  EXPECT_GT(moved, 1000u);  // the rounding is not float32's
+  auto bytes = io::three_mf_bytes({{"part_01", m, {0, 0, 0}}});
+  ASSERT_TRUE(bytes) << bytes.error().message;
+  auto back = io::read_three_mf_bytes(bytes.value(), "p.3mf");
+  ASSERT_TRUE(back) << back.error().message;
+  ASSERT_EQ(back.value().size(), 1u);
+  ASSERT_EQ(back.value()[0].mesh.vertices.size(), m.vertices.size());
+  for (size_t k = 0; k < m.vertices.size(); ++k)
+    for (int a = 0; a < 3; ++a) ASSERT_EQ(float(back.value()[0].mesh.vertices[k][a]), float(m.vertices[k][a])) << k;
+
+  TriMesh raw = m;
+  raw.vertices[1].x = double(4.14077282f);
+  auto refused = io::three_mf_bytes({{"part_01", raw, {0, 0, 0}}});
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("vertex 1 of 'part_01' reads back as 4.14077187"), std::string::npos)
+      << refused.error().message;
+
+  // Translations keep six significant digits (a ball's 45 parts reach 1052.986 mm).
+  EXPECT_EQ(io::three_mf_translation(1052.986), 1052.99f);
+  EXPECT_EQ(io::three_mf_translation(double(io::three_mf_translation(1052.986))), 1052.99f);
+  EXPECT_EQ(io::three_mf_translation(190), 190.0f);
+  EXPECT_FALSE(io::three_mf_bytes({{"part_01", m, {1052.986, 0, 0}}}));
+  EXPECT_TRUE(io::three_mf_bytes({{"part_01", m, {io::three_mf_translation(1052.986), 0, 0}}}));
 }
 
 }  // namespace
