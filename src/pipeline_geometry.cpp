@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "interlock/parallel.h"
 #include "interlock/pipeline.h"
 
+#include "cgal/surface_ops.h"
 #include "io/three_mf.h"
 
 namespace interlock {
@@ -85,19 +87,49 @@ Status place_parts_for_print(PipelineResult& r, const PipelineOptions& options) 
   // Print poses: each part turned (axis-aligned) to rest on its largest flat face, on the
   // bed's corner, within the build volume; rounded to what parts.3mf can hold (float32 on
   // a grid of about 1e-5 mm, which print/part_NN.stl then holds too) and checked so.
-  r.print_poses.clear();
-  for (int k = 1; k <= layout.part_count; ++k) {
-    PrintPose pose = orient_for_print(r.cut.parts[size_t(k - 1)].mesh, options.build_volume_mm);
-    if (!pose.fits)
-      return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " fits the build volume in no print pose");
-    pose.mesh = round_to_float(pose.mesh, io::three_mf_coordinate);
-    int repairs = 0;
-    const std::string defect = settle_rounded_mesh(pose.mesh, repairs, io::three_mf_coordinate);
-    if (!defect.empty())
-      return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(k) + " in its print pose: " + defect);
-    r.cut.rounding_repairs += repairs;
-    r.print_poses.push_back(std::move(pose));
-  }
+  // The parts are posed side by side (each reads only its own cut); the first failure in
+  // part order is the one reported.
+  const size_t n = size_t(layout.part_count);
+  std::vector<PrintPose> poses(n);
+  std::vector<std::string> failures(n);
+  std::vector<int> repairs(n, 0);
+  parallel_for(n, [&](size_t i) {
+    const TriMesh& cut = r.cut.parts[i].mesh;
+    const PrintPose first = orient_for_print(cut, options.build_volume_mm);
+    if (!first.fits) {
+      failures[i] = "fits the build volume in no print pose";
+      return;
+    }
+    // Rounding the turned part rounds its coordinates anew, and a needle face of the cut
+    // can come out degenerate (a 1M-triangle Buddha head's part 4). The other quarter
+    // turns about z that fit (the same face on the bed) round differently, and CGAL can
+    // collapse the degenerate faces; both are tried before the set of parts is given up
+    // (that costs a whole new CSG).
+    for (int q = 0; q < 4; ++q) {
+      PrintPose pose = q == 0 ? first : turned_about_z(cut, first, q, options.build_volume_mm);
+      if (!pose.fits) continue;
+      pose.mesh = round_to_float(pose.mesh, io::three_mf_coordinate);
+      int fixes = 0;
+      std::string d = settle_rounded_mesh(pose.mesh, fixes, io::three_mf_coordinate);
+      if (d.find("degenerate") != std::string::npos)
+        if (auto collapsed = cgal::remove_degenerate_faces(pose.mesh)) {
+          pose.mesh = round_to_float(collapsed.value(), io::three_mf_coordinate);
+          ++fixes;
+          d = settle_rounded_mesh(pose.mesh, fixes, io::three_mf_coordinate);
+        }
+      if (d.empty()) {
+        failures[i].clear();
+        repairs[i] = fixes;
+        poses[i] = std::move(pose);
+        return;
+      }
+      if (q == 0) failures[i] = "in its print pose: " + d;  // the message names the first pose's defect
+    }
+  });
+  for (size_t i = 0; i < n; ++i)
+    if (!failures[i].empty()) return make_error(ErrorCode::GeometryFailure, "part " + std::to_string(i + 1) + " " + failures[i]);
+  r.print_poses = std::move(poses);
+  for (int fixes : repairs) r.cut.rounding_repairs += fixes;
   // The print poses on as few build plates as hold them (parts.3mf).
   {
     std::vector<Box3> boxes;

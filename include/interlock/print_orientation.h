@@ -30,4 +30,9 @@ constexpr double kFirstLayerMm = 0.2;
 /// then the lower pose, then the lowest direction and the first of the four turns about z.
 PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& build_volume);
 
+/// `pose` turned by `quarter_turns` quarter turns about z (the same face on the bed), moved
+/// back to the bed's corner; `fits` against `build_volume` as above.
+PrintPose turned_about_z(const TriMesh& part, const PrintPose& pose, int quarter_turns,
+                         const std::array<double, 3>& build_volume);
+
 }  // namespace interlock

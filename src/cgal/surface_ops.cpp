@@ -149,6 +149,19 @@ bool SurfaceChecker::any_intersection(const std::vector<int32_t>& faces) const {
   return PMP::does_self_intersect(range, impl_->mesh);
 }
 
+Result<TriMesh> remove_degenerate_faces(const TriMesh& mesh) {
+  Mesh m;
+  if (!to_surface_mesh(mesh, m)) return make_error(ErrorCode::Internal, "removing degenerate faces needs a manifold mesh");
+  try {
+    PMP::remove_degenerate_faces(m);
+  } catch (const std::exception& e) {
+    return make_error(ErrorCode::GeometryFailure, std::string("removing degenerate faces failed: ") + e.what());
+  }
+  m.collect_garbage();
+  if (!CGAL::is_closed(m)) return make_error(ErrorCode::GeometryFailure, "removing degenerate faces opened the surface");
+  return from_surface_mesh(m);
+}
+
 bool does_self_intersect(const TriMesh& mesh) {
   Mesh m;
   if (!to_surface_mesh(mesh, m)) return true;

@@ -48,6 +48,10 @@ class SurfaceChecker {
   Impl* impl_;
 };
 
+/// CGAL's remove_degenerate_faces (edge collapses and flips of the zero-area faces); the
+/// result must still be closed, else ErrorCode::GeometryFailure.
+Result<TriMesh> remove_degenerate_faces(const TriMesh& mesh);
+
 /// Whether the mesh has any self-intersecting face pair (precondition as above).
 bool does_self_intersect(const TriMesh& mesh);
 

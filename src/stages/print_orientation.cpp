@@ -100,4 +100,23 @@ PrintPose orient_for_print(const TriMesh& part, const std::array<double, 3>& bui
   return best;
 }
 
+PrintPose turned_about_z(const TriMesh& part, const PrintPose& pose, int quarter_turns,
+                         const std::array<double, 3>& build_volume) {
+  const Matrix turn = {{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
+  PrintPose out = pose;
+  for (int q = 0; q < quarter_turns; ++q) out.rotation = multiply(turn, out.rotation);
+  const Box3 box = bounding_box(part.vertices);
+  Vec3 lo = apply(out.rotation, box.min), hi = apply(out.rotation, box.max);
+  for (int a = 0; a < 3; ++a)
+    if (lo[a] > hi[a]) std::swap(lo[a], hi[a]);
+  const Vec3 size = hi - lo;
+  out.translation = Vec3{0, 0, 0} - lo;
+  out.fits = !(build_volume[0] > 0) || (size.x <= build_volume[0] + 1e-6 && size.y <= build_volume[1] + 1e-6 &&
+                                         size.z <= build_volume[2] + 1e-6);
+  out.mesh.triangles = part.triangles;
+  out.mesh.vertices.clear();
+  for (const Vec3& p : part.vertices) out.mesh.vertices.push_back(apply(out.rotation, p) + out.translation);
+  return out;
+}
+
 }  // namespace interlock

@@ -1,10 +1,12 @@
 // The output writers: SHA-256 against the FIPS 180-4 examples, binary STL read back by our
-// own loader, and the output folder's all-or-nothing rename.
+// own loader, float rounding, the collapse of a degenerate face (the print pose's rescue)
+// and the output folder's all-or-nothing rename.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "cgal/surface_ops.h"
 #include "detail/sha256.h"
 #include "interlock/cut_parts.h"
 #include "interlock/load_mesh.h"
@@ -52,6 +54,29 @@ TEST(RoundToFloat, EveryCoordinateEndsUpFloatExactAndCoincidentVerticesMerge) {
   EXPECT_EQ(r.vertices[0].y, 83.05563354492188);
   EXPECT_EQ(r.vertices[0].z, 16.953277587890625);
   EXPECT_EQ(r.triangles.size(), 2u);  // the face that lost a corner is gone
+}
+
+// Rounding a turned part can leave a needle face of zero area (a 1M-triangle Buddha head's
+// part 4): here one on a box's edge, closed and consistently oriented. CGAL collapses it
+// and the box is whole again.
+TEST(RemoveDegenerateFaces, ANeedleOnABoxEdgeCollapsesToTheBox) {
+  const RawMesh raw = test::make_box({0, 0, 0}, {10, 20, 30});
+  TriMesh m;
+  m.vertices = raw.vertices;
+  for (const auto& t : raw.triangles) m.triangles.push_back({int32_t(t[0]), int32_t(t[1]), int32_t(t[2])});
+  ASSERT_EQ(part_mesh_defect(m), "");
+  const std::array<int32_t, 3> t = m.triangles[0];
+  const int32_t a = t[0], b = t[1], c = t[2];
+  const int32_t mid = int32_t(m.vertices.size());
+  m.vertices.push_back((m.vertices[size_t(a)] + m.vertices[size_t(b)]) * 0.5);
+  m.triangles[0] = {a, mid, c};
+  m.triangles.push_back({mid, b, c});
+  m.triangles.push_back({a, b, mid});  // the needle: a -> b -> mid -> a, zero area
+  ASSERT_EQ(part_mesh_defect(m), "1 degenerate faces");
+  auto fixed = cgal::remove_degenerate_faces(m);
+  ASSERT_TRUE(fixed) << fixed.error().message;
+  EXPECT_EQ(part_mesh_defect(fixed.value()), "");
+  EXPECT_NEAR(signed_volume(fixed.value()), 6000.0, 1e-9);
 }
 
 TEST(OutputFolder, ReplacesOnlyWithForceAndLeavesNoTemporary) {

@@ -44,6 +44,42 @@ TEST(PrintOrientation, TheBuildVolumeCanOverruleTheLargestFace) {
   EXPECT_FALSE(orient_for_print(standing_slab(), {25, 25, 25}).fits);
 }
 
+// The fallback when a pose's float rounding leaves a degenerate face: the other quarter
+// turns about z keep the same face on the bed and the bed's corner, and say whether the
+// turned footprint fits.
+TEST(PrintOrientation, AQuarterTurnAboutZKeepsTheBedFaceAndTheCorner) {
+  const TriMesh slab = standing_slab();
+  const PrintPose p = orient_for_print(slab, {0, 0, 0});
+  const Box3 b0 = bounding_box(p.mesh.vertices);
+  for (int q = 1; q < 4; ++q) {
+    const PrintPose t = turned_about_z(slab, p, q, {0, 0, 0});
+    EXPECT_EQ(determinant(t.rotation), 1);
+    EXPECT_EQ(t.down, p.down);
+    EXPECT_TRUE(t.fits);
+    const Box3 b = bounding_box(t.mesh.vertices);
+    EXPECT_NEAR(b.min.x, 0, 1e-12);
+    EXPECT_NEAR(b.min.y, 0, 1e-12);
+    EXPECT_NEAR(b.min.z, 0, 1e-12);
+    EXPECT_NEAR(b.size().z, b0.size().z, 1e-12);  // the same face on the bed
+    // Odd turns swap the footprint's sides, even ones keep them.
+    EXPECT_NEAR(b.size().x, q % 2 ? b0.size().y : b0.size().x, 1e-12) << q;
+    EXPECT_NEAR(signed_volume(t.mesh), signed_volume(slab), 1e-9);
+    // Every vertex is the rotation and translation applied to the part's own.
+    for (size_t v = 0; v < slab.vertices.size(); ++v) {
+      const Vec3& s = slab.vertices[v];
+      for (int a = 0; a < 3; ++a) {
+        const auto& row = t.rotation[size_t(a)];
+        EXPECT_NEAR(t.mesh.vertices[v][a], row[0] * s.x + row[1] * s.y + row[2] * s.z + t.translation[a], 1e-12);
+      }
+    }
+  }
+  // A footprint of 20 x 30 (lying on a 20 x 30 face) fits a 31 x 21 bed one way round only.
+  const PrintPose lying = orient_for_print(slab, {31, 21, 40});
+  ASSERT_TRUE(lying.fits);
+  EXPECT_FALSE(turned_about_z(slab, lying, 1, {31, 21, 40}).fits);
+  EXPECT_TRUE(turned_about_z(slab, lying, 2, {31, 21, 40}).fits);
+}
+
 // An L of two boxes: the long bottom face is the resting face, not the taller one's top.
 TEST(PrintOrientation, OnlyFacesOnTheExtremePlaneCount) {
   RawMesh l = test::make_voxel_solid({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 1}}, 10, {0, 0, 0});
