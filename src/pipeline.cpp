@@ -435,6 +435,16 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
   // 13. The output folder: part_NN.stl in assembled position, assembly.json; all or nothing.
   if (!options.output_dir.empty()) {
+    // parts.3mf (the print poses on their plates, objects named like the files) is written
+    // and read back beside the other files (6.8 s of the 8.4 s this stage took on the
+    // 1M-triangle Buddha head).
+    std::vector<io::ThreeMfObject> objects;
+    for (int k = 1; k <= r.parts.layout.part_count; ++k) {
+      const std::string& file = r.part_files[size_t(k - 1)];
+      objects.push_back({file.substr(0, file.rfind('.')), r.print_poses[size_t(k - 1)].mesh,
+                         r.plates.parts[size_t(k - 1)].offset});
+    }
+    auto plates_file = std::async(std::launch::async, [&objects] { return io::three_mf_bytes(objects); });
     if (auto sha = detail::sha256_file(options.input)) r.input_sha256 = *sha;
     r.peak_rss_kib = peak_rss_kib();
     std::vector<OutputFile> files;
@@ -444,17 +454,7 @@ Status write_outputs(PipelineResult& r, const PipelineOptions& options, const st
     for (int k = 1; k <= r.parts.layout.part_count; ++k)
       files.push_back({"print/" + r.part_files[size_t(k - 1)],
                        io::binary_stl(r.print_poses[size_t(k - 1)].mesh, "interlock part " + std::to_string(k) + " print pose")});
-    {
-      // parts.3mf: the print poses on their plates, objects named like the files.
-      std::vector<io::ThreeMfObject> objects;
-      for (int k = 1; k <= r.parts.layout.part_count; ++k) {
-        const std::string& file = r.part_files[size_t(k - 1)];
-        objects.push_back({file.substr(0, file.rfind('.')), r.print_poses[size_t(k - 1)].mesh,
-                           r.plates.parts[size_t(k - 1)].offset});
-      }
-      INTERLOCK_TRY(std::string bytes, io::three_mf_bytes(objects));
-      files.push_back({"parts.3mf", std::move(bytes)});
-    }
+    const size_t plates_at = files.size();  // parts.3mf's place in the list
     {
       // assembly.glb (assembled, one colour per part, the disassembly animated) and
       // preview.png (the parts drawn apart along their removal directions).
@@ -476,6 +476,8 @@ Status write_outputs(PipelineResult& r, const PipelineOptions& options, const st
       files.push_back({"preview.png", std::move(png)});
     }
     files.push_back({"assembly.json", assembly_document(r, options) + "\n"});
+    INTERLOCK_TRY(std::string plates_bytes, plates_file.get());
+    files.insert(files.begin() + std::ptrdiff_t(plates_at), OutputFile{"parts.3mf", std::move(plates_bytes)});
     if (Status st = write_output_folder(options.output_dir, files, options.force); !st) return st;
     r.written = true;
     r.output_dir = options.output_dir;
