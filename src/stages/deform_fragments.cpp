@@ -2,6 +2,7 @@
 #include "interlock/deform_fragments.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <thread>
@@ -243,6 +244,30 @@ struct VertexFaces {
   }
 };
 
+Box3 empty_box() { return {{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}}; }
+
+/// Grows `box` by face f's corners.
+void add_face(const TriMesh& mesh, int32_t f, Box3& box) {
+  for (int32_t w : mesh.triangles[size_t(f)])
+    for (int a = 0; a < 3; ++a) {
+      box.min[a] = std::min(box.min[a], mesh.vertices[size_t(w)][a]);
+      box.max[a] = std::max(box.max[a], mesh.vertices[size_t(w)][a]);
+    }
+}
+
+Box3 face_box(const TriMesh& mesh, int32_t f) {
+  Box3 b = empty_box();
+  add_face(mesh, f, b);
+  return b;
+}
+
+/// Whether the boxes overlap or come within `pad` (boxes that only touch meet).
+bool boxes_meet(const Box3& a, const Box3& b, double pad) {
+  for (int k = 0; k < 3; ++k)
+    if (a.max[k] < b.min[k] - pad || a.min[k] > b.max[k] + pad) return false;
+  return true;
+}
+
 /// Marks `cell` and its 26 neighbours.
 void mark_around(const GridSpec& spec, int64_t cell, std::vector<uint8_t>& marks) {
   const auto c = spec.cell_coords(CellIndex(cell));
@@ -303,6 +328,8 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   const double target_edge = options.remesh_edge_samples * spec.sample_spacing();
   std::vector<uint8_t> changed_cells(size_t(spec.cell_count()), 0);  // where the surface moved
   std::vector<uint8_t> remeshed_cells(size_t(spec.cell_count()), 0);
+  std::vector<uint8_t> remeshed_around(size_t(spec.cell_count()), 0);  // where remeshing changed faces
+  std::vector<Box3> moved_boxes;  // around every fragment move kept
   // CGAL's copy of the mesh for the self-intersection checks, and the vertex-face incidence:
   // rebuilt only when remeshing changes the connectivity.
   std::unique_ptr<cgal::SurfaceChecker> checker;
@@ -317,7 +344,10 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
       if (!remeshed) return remeshed.error();
       rep.faces_remeshed += int64_t(coarse.size());
       mesh = std::move(remeshed).value();
-      for (CellIndex c : pending) mark_around(spec, c, changed_cells);
+      for (CellIndex c : pending) {
+        mark_around(spec, c, changed_cells);
+        mark_around(spec, c, remeshed_around);
+      }
       checker.reset();
     }
     if (!checker) {
@@ -389,6 +419,18 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
           }
         });
       }
+      // Only a pair with a moved face can have come to intersect (the surface was free of
+      // self-intersections before, and the final check below covers every change again): the
+      // faces checked are those whose box meets the box of the faces around the moved
+      // vertices. On the 1M-triangle Buddha head the 27 cells around a fragment hold some
+      // 10^5 faces; a fragment's moved faces a few hundred.
+      Box3 moved = empty_box();
+      for (const auto& [v, p0] : saved)
+        for (int64_t q = incident->start[size_t(v)]; q < incident->start[size_t(v) + 1]; ++q)
+          add_face(mesh, incident->faces[size_t(q)], moved);
+      around.erase(std::remove_if(around.begin(), around.end(),
+                                  [&](int32_t f) { return !boxes_meet(face_box(mesh, f), moved, 1e-9 * h); }),
+                   around.end());
       if (checker->any_intersection(around)) {
         for (const auto& [v, p0] : saved) {
           mesh.vertices[size_t(v)] = p0;
@@ -398,6 +440,7 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
         continue;
       }
       ++rep.fragments_moved;
+      moved_boxes.push_back(moved);
       for (size_t c = 0; c < marks.size(); ++c)
         if (marks[c]) changed_cells[c] = 1;
     }
@@ -414,19 +457,41 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   // The deformed surface must still be a valid solid: check every face that meets a cell
   // where the surface was remeshed or moved (a face that could touch a changed face must).
   const std::vector<int32_t> near_changes = faces_in_marked_cells(mesh, spec, changed_cells);
+  // The displacement is measured at the vertices there that are not where an input vertex
+  // is (those are on the input surface): on the 1M-triangle Buddha head 486k points went to
+  // the distance queries before, 8.5 s, for the few thousand that moved.
+  std::vector<std::array<double, 3>> input_points;
+  input_points.reserve(input.vertices.size());
+  for (const Vec3& p : input.vertices) input_points.push_back({p.x, p.y, p.z});
+  std::sort(input_points.begin(), input_points.end());
   std::vector<uint8_t> seen(mesh.vertices.size(), 0);
   std::vector<Vec3> changed_points;
   for (int32_t f : near_changes)
     for (int32_t v : mesh.triangles[size_t(f)])
       if (!seen[size_t(v)]) {
         seen[size_t(v)] = 1;
-        changed_points.push_back(mesh.vertices[size_t(v)]);
+        const Vec3& p = mesh.vertices[size_t(v)];
+        if (!std::binary_search(input_points.begin(), input_points.end(), std::array<double, 3>{p.x, p.y, p.z}))
+          changed_points.push_back(p);
       }
+  // Each move kept was checked against the faces its box meets, so only the remeshed
+  // surface is new here; the faces meeting a move's box are checked again with it.
+  std::vector<int32_t> to_check;
+  {
+    std::vector<uint8_t> in_remeshed(mesh.triangles.size(), 0);
+    for (int32_t f : faces_in_marked_cells(mesh, spec, remeshed_around)) in_remeshed[size_t(f)] = 1;
+    for (int32_t f : near_changes) {
+      bool keep = in_remeshed[size_t(f)] != 0;
+      const Box3 b = face_box(mesh, f);
+      for (size_t m = 0; m < moved_boxes.size() && !keep; ++m) keep = boxes_meet(b, moved_boxes[m], 1e-9 * h);
+      if (keep) to_check.push_back(f);
+    }
+  }
   // The two checks are independent and read-only: run them side by side.
   bool folded = false;
   std::thread distance([&] { rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points); });
   try {
-    folded = !near_changes.empty() && checker->any_intersection(near_changes);
+    folded = !to_check.empty() && checker->any_intersection(to_check);
   } catch (...) {
     distance.join();
     throw;
