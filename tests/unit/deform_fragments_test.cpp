@@ -54,6 +54,31 @@ TEST(DeformFragments, PushesATinyCapOutOfItsVoxel) {
   EXPECT_EQ(off.value().mesh.vertices, ball.vertices);
 }
 
+// The same cap on a hollow ball whose inner wall is 0.018 below the outer one: the thin
+// shell leaves tiny voxels all round, and many of the pushes that would remove them carry
+// the outer wall through the inner one. The check around each move's faces must undo
+// those (else the final check fails the run) and the solid stays valid.
+TEST(DeformFragments, AMoveThatWouldCrossAnotherSheetIsUndone) {
+  const double r = 2;
+  RawMesh outer = test::make_sphere(r, 64, 32);
+  RawMesh inner = test::make_sphere(r - 0.018, 64, 32);
+  const auto base = int32_t(outer.vertices.size());
+  for (const Vec3& p : inner.vertices) outer.vertices.push_back(p);
+  for (const auto& t : inner.triangles) outer.triangles.push_back({t[0] + base, t[2] + base, t[1] + base});  // facing in
+  TriMesh hollow = solid(test::translated(std::move(outer), {2.5, 2.5, 3.015 - r}));
+  const GridSpec spec = unit_grid(5, 5, 4);
+  VoxelGrid grid = sample_voxels(hollow, spec, {});
+  const CellIndex cap = spec.cell_index(2, 2, 3);
+  ASSERT_TRUE(grid.cells[size_t(cap)].tiny);
+  auto out = deform_fragments(hollow, grid, {.max_rounds = 1}, {});  // one round shows it
+  ASSERT_TRUE(out) << out.error().message;
+  const DeformedModel& d = out.value();
+  EXPECT_GE(d.report.fragments_reverted, 1);
+  EXPECT_GE(d.report.fragments_moved, 1);
+  EXPECT_FALSE(cgal::does_self_intersect(d.mesh));
+  expect_valid_solid(d.mesh);
+}
+
 TEST(DeformFragments, LeavesOnePieceInADisconnectedVoxel) {
   // A U of 0.25 mm cells: a bar inside voxel row z = 0 with two prongs rising 0.22 into
   // voxel (1,1,1), apart there and joined below: that voxel holds two pieces.
