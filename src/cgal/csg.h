@@ -26,6 +26,12 @@ class CorefineModel {
   /// an input self-intersects near the cut, or the result would not be a 2-manifold (CGAL
   /// 5.5 returns false then).
   Result<TriMesh> intersect(const TriMesh& solid, bool exact) const;
+  /// model ∩ solid (Epick) from the model's faces whose boxes meet the solid's box: those
+  /// faces corefined with the solid, each patch between the intersection curves kept or
+  /// dropped by one point test (Side_of_triangle_mesh; the whole model's tree built once).
+  /// Fails when a test point lies on the other surface (coplanar faces) or the faces near
+  /// the solid are not a surface mesh; intersect() is the fallback.
+  Result<TriMesh> intersect_near(const TriMesh& solid) const;
 
  private:
   struct Impl;

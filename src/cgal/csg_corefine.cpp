@@ -1,13 +1,21 @@
 // csg_corefine.cpp — model ∩ solid by corefinement, Epick or Epeck (TOOLCHAIN.md 5.2, 7).
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <array>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <string>
+#include <unordered_map>
 
 #include "cgal/csg.h"
 
@@ -71,7 +79,61 @@ Result<TriMesh> intersect_model(const TriMesh& model, const TriMesh& solid) {
   return intersect_mesh(a, solid);
 }
 
-using EpickMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using EpickMesh = CGAL::Surface_mesh<Epick::Point_3>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Epick, CGAL::AABB_face_graph_triangle_primitive<EpickMesh>>>;
+using Side = CGAL::Side_of_triangle_mesh<EpickMesh, Epick, CGAL::Default, Tree>;
+
+struct Box {
+  double lo[3], hi[3];
+};
+
+Box box_of(const TriMesh& mesh, const std::array<int32_t, 3>& t) {
+  Box b{};
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = b.hi[a] = mesh.vertices[size_t(t[0])][a];
+    for (int k = 1; k < 3; ++k) {
+      b.lo[a] = std::min(b.lo[a], mesh.vertices[size_t(t[size_t(k)])][a]);
+      b.hi[a] = std::max(b.hi[a], mesh.vertices[size_t(t[size_t(k)])][a]);
+    }
+  }
+  return b;
+}
+
+bool meet(const Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
+  return true;
+}
+
+/// Where a face of one corefined mesh lies against the other solid, tested at its centroid.
+CGAL::Bounded_side side_of_face(const EpickMesh& m, EpickMesh::Face_index f, const Side& other) {
+  auto h = m.halfedge(f);
+  const auto& p = m.point(m.source(h));
+  const auto& q = m.point(m.target(h));
+  const auto& r = m.point(m.target(m.next(h)));
+  return other(CGAL::centroid(p, q, r));
+}
+
+/// The faces of `m` whose connected patch (bounded by the corefinement's intersection
+/// edges) lies on `keep` of `other`; false when a patch's test point is on its boundary.
+bool select_patches(EpickMesh& m, EpickMesh::Property_map<EpickMesh::Edge_index, bool> constrained, const Side& other,
+                    std::vector<EpickMesh::Face_index>& out) {
+  auto patch = m.add_property_map<EpickMesh::Face_index, std::size_t>("f:patch", 0).first;
+  const std::size_t n = CGAL::Polygon_mesh_processing::connected_components(
+      m, patch, CGAL::parameters::edge_is_constrained_map(constrained));
+  std::vector<int8_t> inside(n, -1);
+  for (auto f : m.faces()) {
+    int8_t& in = inside[patch[f]];
+    if (in < 0) {
+      const CGAL::Bounded_side side = side_of_face(m, f, other);
+      if (side == CGAL::ON_BOUNDARY) return false;
+      in = side == CGAL::ON_BOUNDED_SIDE;
+    }
+    if (in) out.push_back(f);
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -79,14 +141,122 @@ struct CorefineModel::Impl {
   const TriMesh* model = nullptr;
   EpickMesh mesh;  // built once; each cut corefines a copy (a copy is an array copy, a build is not)
   bool manifold = false;
+  std::vector<Box> boxes;       // per model face
+  std::unique_ptr<Side> side;   // point location in the whole model, its tree built once
 };
 
 CorefineModel::CorefineModel(const TriMesh& model) : impl_(std::make_unique<Impl>()) {
   impl_->model = &model;
   impl_->manifold = to_mesh(model, impl_->mesh);
+  if (!impl_->manifold) return;
+  impl_->boxes.reserve(model.triangles.size());
+  for (const auto& t : model.triangles) impl_->boxes.push_back(box_of(model, t));
+  impl_->side = std::make_unique<Side>(impl_->mesh);
+  (*impl_->side)(Epick::Point_3(0, 0, 0));  // builds the tree here, not in the first of several threads
 }
 
 CorefineModel::~CorefineModel() = default;
+
+/// model ∩ solid from the model's faces near the solid only. A face whose box misses the
+/// solid's box is outside the solid and not in the result, so the model's faces whose
+/// boxes meet it (an open patch; its border lies outside the solid's box) are corefined
+/// with the solid, and each patch between intersection edges is kept by one point test:
+/// the model's patches inside the solid, the solid's patches inside the whole model.
+/// CGAL's Boolean does the same on the whole model — boxing and sorting every face and
+/// edge of it per cut. Fails (the caller then corefines the whole model) when a test
+/// point is on the other surface (coplanar faces) or the patch is not a surface mesh.
+Result<TriMesh> CorefineModel::intersect_near(const TriMesh& solid) const {
+  const Impl& m = *impl_;
+  if (!m.manifold) return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
+  if (solid.vertices.empty()) return make_error(ErrorCode::Internal, "empty solid");
+  Box near{};
+  for (int a = 0; a < 3; ++a) {
+    near.lo[a] = near.hi[a] = solid.vertices[0][a];
+    for (const Vec3& p : solid.vertices) {
+      near.lo[a] = std::min(near.lo[a], p[a]);
+      near.hi[a] = std::max(near.hi[a], p[a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {  // a margin far above rounding, far below a voxel
+    const double pad = 1e-6 * (near.hi[a] - near.lo[a]) + 1e-9;
+    near.lo[a] -= pad;
+    near.hi[a] += pad;
+  }
+  EpickMesh patch, b;
+  std::vector<EpickMesh::Vertex_index> index(m.model->vertices.size());
+  std::vector<uint8_t> used(m.model->vertices.size(), 0);
+  for (size_t f = 0; f < m.boxes.size(); ++f) {
+    if (!meet(m.boxes[f], near)) continue;
+    std::array<EpickMesh::Vertex_index, 3> v;
+    for (int k = 0; k < 3; ++k) {
+      const size_t i = size_t(m.model->triangles[f][size_t(k)]);
+      if (!used[i]) {
+        used[i] = 1;
+        const Vec3& p = m.model->vertices[i];
+        index[i] = patch.add_vertex(Epick::Point_3(p.x, p.y, p.z));
+      }
+      v[size_t(k)] = index[i];
+    }
+    if (patch.add_face(v[0], v[1], v[2]) == EpickMesh::null_face())
+      return make_error(ErrorCode::Internal, "the model's faces near the part are not a surface mesh");
+  }
+  if (!to_mesh(solid, b)) return make_error(ErrorCode::Internal, "an input of the intersection is not a manifold mesh");
+  const EpickMesh solid_mesh(b);  // the solid before corefinement, for point location
+  const Side in_solid(solid_mesh);
+  auto patch_constrained = patch.add_property_map<EpickMesh::Edge_index, bool>("e:constrained", false).first;
+  auto b_constrained = b.add_property_map<EpickMesh::Edge_index, bool>("e:constrained", false).first;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  try {
+    if (!patch.is_empty())
+      PMP::corefine(patch, b, PMP::parameters::edge_is_constrained_map(patch_constrained).throw_on_self_intersection(true),
+                    PMP::parameters::edge_is_constrained_map(b_constrained));
+  } catch (const PMP::Corefinement::Self_intersection_exception&) {
+    return make_error(ErrorCode::Internal, "an input self-intersects near the cut");
+  } catch (const std::exception& e) {
+    return make_error(ErrorCode::Internal, std::string("corefinement failed: ") + e.what());
+  }
+  std::vector<EpickMesh::Face_index> from_patch, from_solid;
+  if (!select_patches(patch, patch_constrained, in_solid, from_patch) ||
+      !select_patches(b, b_constrained, *m.side, from_solid))
+    return make_error(ErrorCode::Internal, "a patch touches the other surface (coplanar faces)");
+  // One mesh from both selections: the intersection curves' vertices are in both meshes
+  // at the same coordinates (the corefinement rounds each exact point once), joined here.
+  TriMesh out;
+  struct Key {
+    double x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct Hash {
+    size_t operator()(const Key& k) const {
+      uint64_t h[3];
+      std::memcpy(&h[0], &k.x, 8);
+      std::memcpy(&h[1], &k.y, 8);
+      std::memcpy(&h[2], &k.z, 8);
+      return size_t((h[0] * 0x9E3779B97F4A7C15ull) ^ (h[1] * 0xC2B2AE3D27D4EB4Full) ^ (h[2] * 0x165667B19E3779F9ull));
+    }
+  };
+  std::unordered_map<Key, int32_t, Hash> at;
+  auto add = [&](const EpickMesh& mesh, const std::vector<EpickMesh::Face_index>& faces) {
+    for (auto f : faces) {
+      std::array<int32_t, 3> t{};
+      int k = 0;
+      for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+        const auto& p = mesh.point(v);
+        const Key key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};  // +0.0: -0 and 0 are one point
+        auto [it, inserted] = at.emplace(key, int32_t(out.vertices.size()));
+        if (inserted) out.vertices.push_back({key.x, key.y, key.z});
+        if (k < 3) t[size_t(k)] = it->second;
+        ++k;
+      }
+      if (k != 3) return false;
+      out.triangles.push_back(t);
+    }
+    return true;
+  };
+  if (!add(patch, from_patch) || !add(b, from_solid))
+    return make_error(ErrorCode::Internal, "the corefinement left a face that is not a triangle");
+  return out;
+}
 
 Result<TriMesh> CorefineModel::intersect(const TriMesh& solid, bool exact) const {
   if (exact) return intersect_model<CGAL::Exact_predicates_exact_constructions_kernel>(*impl_->model, solid);

@@ -151,8 +151,10 @@ OPTIONS
 
     --csg METHOD
         How each part's voxel solid is intersected with the model: auto (default: CGAL
-        corefinement with the Epick kernel, then Epeck, then Nef polyhedra for a part whose
-        result is not clean), epick, epeck or nef (only that method). Every result is
+        corefinement with the Epick kernel of the part and the model's faces near it,
+        each patch kept by a point test; then of the whole model; then Epeck, then Nef
+        polyhedra for a part whose result is not clean), epick (the first two only),
+        epeck or nef (only that method). Every result is
         rounded to float32 as STL stores it and must be closed, 2-manifold, free of
         self-intersections and degenerate faces, one piece, of positive volume; otherwise
         the run fails with exit status 3.

@@ -174,19 +174,25 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
   if (method != CsgMethod::Nef) {
     const cgal::CorefineModel prepared(model);
     parallel_for(n, [&](size_t i) {
-      const bool exact_first = method == CsgMethod::Epeck;
-      for (int attempt = 0; attempt < 2; ++attempt) {
-        const bool exact = attempt == 0 ? exact_first : true;
-        if (attempt == 1 && method != CsgMethod::Auto) break;
+      // Auto and Epick: the model's faces near the part first (the same Boolean at the cost
+      // of the part's neighbourhood, not of the whole model), then the whole model.
+      enum class Try { Near, Epick, Epeck };
+      std::vector<Try> tries;
+      if (method == CsgMethod::Epeck) tries = {Try::Epeck};
+      else if (method == CsgMethod::Epick) tries = {Try::Near, Try::Epick};
+      else tries = {Try::Near, Try::Epick, Try::Epeck};
+      for (Try t : tries) {
         bool pieces = false;
-        results[i] = checked(prepared.intersect(solids[i].mesh, exact), sliver_mm3, &pieces);
+        results[i] = checked(t == Try::Near ? prepared.intersect_near(solids[i].mesh)
+                                            : prepared.intersect(solids[i].mesh, t == Try::Epeck),
+                             sliver_mm3, &pieces);
+        const char* name = t == Try::Near ? "epick-near" : t == Try::Epick ? "epick" : "epeck";
         if (results[i]) {
-          methods[i] = exact ? "epeck" : "epick";
+          methods[i] = name;
           break;
         }
-        failures[i] += std::string(failures[i].empty() ? "" : "; ") + (exact ? "epeck: " : "epick: ") +
-                       results[i].error().message;
-        if (pieces) {
+        failures[i] += std::string(failures[i].empty() ? "" : "; ") + name + ": " + results[i].error().message;
+        if (pieces && t != Try::Near) {
           in_pieces[i] = 1;
           failures[i] += ", a clean cut in pieces: no other kernel tried";
           break;
@@ -226,7 +232,7 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
     part.bbox = bounding_box(part.mesh.vertices);
     part.method = methods[i];
     report.parts_volume_mm3 += part.volume_mm3;
-    report.fallbacks += !failures[i].empty();
+    report.fallbacks += !failures[i].empty() && methods[i] != "epick-near" && methods[i] != "epick";
     report.parts.push_back(std::move(part));
   }
   return report;
