@@ -16,6 +16,10 @@
 #include <cmath>
 #include <array>
 #include <map>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 #include <tuple>
 
 namespace interlock::cgal {
@@ -84,21 +88,68 @@ std::vector<FaceKey> face_keys(const TriMesh& m) {
 
 }  // namespace
 
-Result<SelfIntersections> find_self_intersections(const TriMesh& mesh) {
+Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t split_from) {
   Mesh m;
   if (!to_surface_mesh(mesh, m))
     return make_error(ErrorCode::Internal, "self-intersection check needs a manifold mesh");
-  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
-  try {
-    PMP::self_intersections(faces(m), m, std::back_inserter(pairs));
-  } catch (const std::exception& e) {
-    return make_error(ErrorCode::GeometryFailure, std::string("self-intersection check failed: ") + e.what());
+  // Two halves side by side on large meshes: split at the median face centre along the
+  // longest axis, L the faces whose boxes reach below it, R those reaching above. Two
+  // faces can only intersect where their boxes overlap, and an overlap lies below or above
+  // the split (or on both sides), so every intersecting pair is within L or within R; a
+  // pair found in both is counted once. One core's work was 3.5 s of a 1M-triangle load.
+  std::vector<std::vector<Mesh::Face_index>> halves(1);
+  if (mesh.triangles.size() >= split_from && !mesh.triangles.empty()) {
+    const Box3 box = bounding_box(mesh.vertices);
+    const Vec3 size = box.size();
+    const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
+    std::vector<double> lo(mesh.triangles.size()), hi(mesh.triangles.size()), centre(mesh.triangles.size());
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+      const auto& t = mesh.triangles[f];
+      lo[f] = std::min({mesh.vertices[size_t(t[0])][axis], mesh.vertices[size_t(t[1])][axis], mesh.vertices[size_t(t[2])][axis]});
+      hi[f] = std::max({mesh.vertices[size_t(t[0])][axis], mesh.vertices[size_t(t[1])][axis], mesh.vertices[size_t(t[2])][axis]});
+      centre[f] = 0.5 * (lo[f] + hi[f]);
+    }
+    std::nth_element(centre.begin(), centre.begin() + std::ptrdiff_t(centre.size() / 2), centre.end());
+    const double split = centre[centre.size() / 2];
+    halves.assign(2, {});
+    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+      // CGAL's boxes are closed and rounded outwards; the halves overlap by a margin.
+      const double pad = 1e-9 * (std::abs(split) + size[axis]);
+      if (lo[f] <= split + pad) halves[0].push_back(Mesh::Face_index(uint32_t(f)));
+      if (hi[f] >= split - pad) halves[1].push_back(Mesh::Face_index(uint32_t(f)));
+    }
+  } else {
+    for (auto f : faces(m)) halves[0].push_back(f);
   }
+  std::vector<std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>>> found(halves.size());
+  std::vector<std::string> failure(halves.size());
+  auto run = [&](size_t k) {
+    try {
+      PMP::self_intersections(halves[k], m, std::back_inserter(found[k]));
+    } catch (const std::exception& e) {
+      failure[k] = e.what();
+    }
+  };
+  if (halves.size() == 2) {
+    std::thread other(run, 1);
+    run(0);
+    other.join();
+  } else {
+    run(0);
+  }
+  for (const std::string& f : failure)
+    if (!f.empty()) return make_error(ErrorCode::GeometryFailure, "self-intersection check failed: " + f);
+  std::vector<std::pair<int32_t, int32_t>> pairs;
+  for (const auto& list : found)
+    for (const auto& [a, b] : list)
+      pairs.emplace_back(int32_t(std::min(a.idx(), b.idx())), int32_t(std::max(a.idx(), b.idx())));
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   SelfIntersections out;
   out.pairs = static_cast<int64_t>(pairs.size());
   for (const auto& [a, b] : pairs) {
-    out.faces.push_back(static_cast<int32_t>(a.idx()));
-    out.faces.push_back(static_cast<int32_t>(b.idx()));
+    out.faces.push_back(a);
+    out.faces.push_back(b);
   }
   std::sort(out.faces.begin(), out.faces.end());
   out.faces.erase(std::unique(out.faces.begin(), out.faces.end()), out.faces.end());

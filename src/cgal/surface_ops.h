@@ -18,7 +18,9 @@ struct SelfIntersections {
 
 /// Face pairs that intersect other than along a shared edge or vertex. Precondition: the
 /// mesh is an edge-manifold polygon mesh with consistent orientation (it may be open).
-Result<SelfIntersections> find_self_intersections(const TriMesh& mesh);
+/// From `split_from` faces on, two halves of the mesh are checked side by side (the same
+/// pairs; the default is where the second thread pays for itself).
+Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t split_from = 100000);
 
 struct RepairedMesh {
   TriMesh mesh;

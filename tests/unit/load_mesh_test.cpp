@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
+#include "cgal/surface_ops.h"
 #include "interlock/load_mesh.h"
 #include "support/fixtures.h"
 
@@ -231,6 +233,28 @@ TEST(LoadMesh, UnreferencedVerticesAreDropped) {
   ASSERT_TRUE(c.mesh);
   EXPECT_EQ(c.report.unreferenced_vertices, 1);
   EXPECT_EQ(c.mesh->vertices.size(), 8u);
+}
+
+}  // namespace
+}  // namespace interlock
+
+namespace interlock {
+namespace {
+
+TEST(SelfIntersections, TheTwoHalvesFindThePairsOfTheWholeMesh) {
+  // Two balls through each other along x: the split at the median face centre runs
+  // through the circle where they cross, so pairs lie below, above and across it.
+  const RawMesh raw = test::append(test::make_icosphere(1.0, 3), test::translated(test::make_icosphere(1.0, 3), {1.2, 0.1, 0.05}));
+  TriMesh mesh;
+  mesh.vertices = raw.vertices;
+  for (const auto& t : raw.triangles) mesh.triangles.push_back({int32_t(t[0]), int32_t(t[1]), int32_t(t[2])});
+  auto whole = cgal::find_self_intersections(mesh, SIZE_MAX);
+  auto halves = cgal::find_self_intersections(mesh, 0);
+  ASSERT_TRUE(whole);
+  ASSERT_TRUE(halves);
+  EXPECT_GT(whole.value().pairs, 40);
+  EXPECT_EQ(halves.value().pairs, whole.value().pairs);
+  EXPECT_EQ(halves.value().faces, whole.value().faces);
 }
 
 }  // namespace
