@@ -23,8 +23,8 @@ struct ReadMesh {
   std::vector<std::string> warnings;
 };
 
-/// Reads STL (binary, ASCII), OBJ, OFF through OpenMesh, PLY (ASCII, binary) by our own
-/// reader and glTF/GLB
+/// Reads ASCII STL, OBJ, OFF through OpenMesh, binary STL and PLY (ASCII, binary) by our
+/// own readers and glTF/GLB
 /// through tinygltf (node transforms applied, all triangle primitives). Polygons are
 /// fan-triangulated. Errors (ErrorCode::InvalidInput) start with the file's name.
 Result<ReadMesh> read_mesh_file(const std::string& path);
@@ -34,6 +34,10 @@ Result<ReadMesh> read_with_openmesh(const std::string& path, const std::string& 
                                     MeshFormat format);
 Result<ReadMesh> read_with_tinygltf(const std::string& path, const std::string& display_name,
                                     MeshFormat format);
+/// Binary STL (the file's size is 84 + 50 × its triangle count) by our own reader: the
+/// soup OpenMesh's reader gives (corners welded by position in order of first use, facets
+/// whose corners weld together skipped), without its std::map.
+Result<ReadMesh> read_binary_stl(const std::string& path, const std::string& display_name);
 /// PLY (ASCII, binary either endianness) by our own bounds-checked reader.
 Result<ReadMesh> read_ply(const std::string& path, const std::string& display_name);
 /// Cheap structural checks before a library parser sees the bytes: declared counts against

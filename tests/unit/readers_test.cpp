@@ -1,12 +1,15 @@
 // Every reader on files the test writes: counts, welding, transforms, and lying headers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "interlock/load_mesh.h"
+#include "io/read_mesh_file.h"
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -45,6 +48,62 @@ TEST(Readers, BinaryStlWhoseHeaderSaysSolid) {
   f.write("solid binary", 12);
   f.close();
   expect_cube(d.file("c.stl"), "STL");
+}
+
+TEST(Readers, BinaryStlReadsAsOpenMeshReadsIt) {
+  // Our binary STL reader replaced OpenMesh's for speed; it must hand load_mesh the same
+  // soup: vertices in order of first use, -0 welded to 0, facets whose corners weld
+  // together skipped, a repeated facet kept.
+  TempDir d;
+  std::vector<std::pair<std::string, RawMesh>> cases;
+  cases.emplace_back("ball.stl", test::make_icosphere(7.3, 3));
+  RawMesh degenerate = cube();
+  degenerate.triangles.push_back({0, 0, 1});
+  degenerate.triangles.push_back({2, 5, 2});
+  cases.emplace_back("degenerate.stl", degenerate);
+  RawMesh zeros = cube();  // the origin is a corner; every other facet there says -0
+  zeros.vertices.push_back({-0.0, -0.0, 0.0});
+  bool flip = false;
+  for (auto& t : zeros.triangles)
+    for (auto& v : t)
+      if (zeros.vertices[size_t(v)] == Vec3{0, 0, 0} && (flip = !flip)) v = int64_t(zeros.vertices.size() - 1);
+  cases.emplace_back("zeros.stl", zeros);
+  RawMesh twice = cube();
+  twice.triangles.push_back(twice.triangles[3]);
+  cases.emplace_back("twice.stl", twice);
+  RawMesh flat;  // every facet degenerate: no triangles
+  flat.vertices = {{0, 0, 0}, {1, 0, 0}};
+  flat.triangles = {{0, 0, 1}, {1, 1, 1}};
+  cases.emplace_back("flat.stl", flat);
+  std::vector<std::string> shared_files;  // and every binary STL of ../shared/data
+  if (const std::string shared = test::shared_data_dir(); !shared.empty())
+    for (const char* dir : {"/models", "/bad"})
+      for (const auto& e : std::filesystem::directory_iterator(shared + dir))
+        if (e.path().extension() == ".stl" && e.file_size() >= 84) {
+          std::ifstream in(e.path(), std::ios::binary);
+          char head[84];
+          uint32_t n = 0;
+          if (in.read(head, 84)) std::memcpy(&n, head + 80, 4);
+          if (e.file_size() == 84 + 50 * uint64_t(n)) shared_files.push_back(e.path().string());
+        }
+  std::sort(shared_files.begin(), shared_files.end());
+  for (const std::string& f : shared_files) cases.emplace_back(f, RawMesh{});
+  for (const auto& [name, mesh] : cases) {
+    const bool shared = name.find('/') != std::string::npos;
+    const std::string path = shared ? name : d.file(name);
+    if (!shared) test::write_binary_stl(path, mesh);
+    auto ours = io::read_binary_stl(path, name);
+    auto theirs = io::read_with_openmesh(path, name, io::MeshFormat::Stl);
+    ASSERT_EQ(bool(ours), bool(theirs)) << name;
+    if (!ours) {
+      EXPECT_EQ(ours.error().message, theirs.error().message) << name;
+      continue;
+    }
+    EXPECT_GT(ours.value().mesh.triangles.size(), 0u) << name;
+    EXPECT_EQ(ours.value().mesh.vertices, theirs.value().mesh.vertices) << name;
+    EXPECT_EQ(ours.value().mesh.triangles, theirs.value().mesh.triangles) << name;
+  }
+  EXPECT_GE(cases.size(), 5u);
 }
 
 TEST(Readers, Obj) {
