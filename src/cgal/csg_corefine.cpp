@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -106,6 +107,82 @@ bool meet(const Box& a, const Box& b) {
   return true;
 }
 
+/// The cells of a coarse grid over the solid's box that may meet the closed solid: those
+/// its faces' boxes touch, and those that no path through untouched cells joins to the
+/// outside (a cell untouched by the surface is wholly inside or wholly outside). A model
+/// face that meets the solid has a point on its surface or inside it, so some cell under
+/// the face's box is kept; a superset costs time only. 32 cells along the longest side:
+/// several per voxel of a part, so a part's box no longer brings in the model faces in
+/// its empty corners.
+class SolidCells {
+ public:
+  SolidCells(const TriMesh& solid, const Box& box) {
+    double extent = 0;
+    for (int a = 0; a < 3; ++a) extent = std::max(extent, box.hi[a] - box.lo[a]);
+    cell_ = extent > 0 ? extent / kCells : 1;
+    pad_ = 1e-7 * extent + 1e-12;
+    for (int a = 0; a < 3; ++a) {
+      origin_[a] = box.lo[a] - cell_;  // one cell of outside on every side
+      n_[a] = int(std::ceil((box.hi[a] - box.lo[a]) / cell_)) + 3;
+    }
+    state_.assign(size_t(n_[0]) * n_[1] * n_[2], kUntouched);
+    for (const auto& t : solid.triangles) {
+      int lo[3], hi[3];
+      range(box_of(solid, t), lo, hi);
+      for (int z = lo[2]; z <= hi[2]; ++z)
+        for (int y = lo[1]; y <= hi[1]; ++y)
+          for (int x = lo[0]; x <= hi[0]; ++x) state_[index(x, y, z)] = kTouched;
+    }
+    std::vector<size_t> queue;
+    for (int z = 0; z < n_[2]; ++z)
+      for (int y = 0; y < n_[1]; ++y)
+        for (int x = 0; x < n_[0]; ++x)
+          if ((x == 0 || y == 0 || z == 0 || x == n_[0] - 1 || y == n_[1] - 1 || z == n_[2] - 1) &&
+              state_[index(x, y, z)] == kUntouched) {
+            state_[index(x, y, z)] = kOutside;
+            queue.push_back(index(x, y, z));
+          }
+    const size_t stride[3] = {1, size_t(n_[0]), size_t(n_[0]) * n_[1]};
+    for (size_t h = 0; h < queue.size(); ++h) {
+      const size_t c = queue[h];
+      const int at[3] = {int(c % stride[1]), int((c / stride[1]) % size_t(n_[1])), int(c / stride[2])};
+      for (int a = 0; a < 3; ++a)
+        for (int s = -1; s <= 1; s += 2) {
+          const int q = at[a] + s;
+          if (q < 0 || q >= n_[a]) continue;
+          const size_t nb = s < 0 ? c - stride[a] : c + stride[a];
+          if (state_[nb] != kUntouched) continue;
+          state_[nb] = kOutside;
+          queue.push_back(nb);
+        }
+    }
+  }
+  bool may_meet(const Box& face) const {
+    int lo[3], hi[3];
+    range(face, lo, hi);
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x)
+          if (state_[index(x, y, z)] != kOutside) return true;
+    return false;
+  }
+
+ private:
+  static constexpr int kCells = 32;
+  static constexpr uint8_t kUntouched = 0, kTouched = 1, kOutside = 2;
+  size_t index(int x, int y, int z) const { return (size_t(z) * size_t(n_[1]) + size_t(y)) * size_t(n_[0]) + size_t(x); }
+  void range(const Box& b, int lo[3], int hi[3]) const {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::clamp(int(std::floor((b.lo[a] - pad_ - origin_[a]) / cell_)), 0, n_[a] - 1);
+      hi[a] = std::clamp(int(std::floor((b.hi[a] + pad_ - origin_[a]) / cell_)), 0, n_[a] - 1);
+    }
+  }
+  double cell_ = 1, pad_ = 0;
+  double origin_[3] = {0, 0, 0};
+  int n_[3] = {1, 1, 1};
+  std::vector<uint8_t> state_;
+};
+
 /// Where a face of one corefined mesh lies against the other solid, tested at its centroid.
 CGAL::Bounded_side side_of_face(const EpickMesh& m, EpickMesh::Face_index f, const Side& other) {
   auto h = m.halfedge(f);
@@ -185,8 +262,9 @@ Result<TriMesh> CorefineModel::intersect_near(const TriMesh& solid) const {
   EpickMesh patch, b;
   std::vector<EpickMesh::Vertex_index> index(m.model->vertices.size());
   std::vector<uint8_t> used(m.model->vertices.size(), 0);
+  const SolidCells cells(solid, near);
   for (size_t f = 0; f < m.boxes.size(); ++f) {
-    if (!meet(m.boxes[f], near)) continue;
+    if (!meet(m.boxes[f], near) || !cells.may_meet(m.boxes[f])) continue;
     std::array<EpickMesh::Vertex_index, 3> v;
     for (int k = 0; k < 3; ++k) {
       const size_t i = size_t(m.model->triangles[f][size_t(k)]);
