@@ -235,8 +235,9 @@ CorefineModel::CorefineModel(const TriMesh& model) : impl_(std::make_unique<Impl
 CorefineModel::~CorefineModel() = default;
 
 /// model ∩ solid from the model's faces near the solid only. A face whose box misses the
-/// solid's box is outside the solid and not in the result, so the model's faces whose
-/// boxes meet it (an open patch; its border lies outside the solid's box) are corefined
+/// solid's box (or every cell of it that may meet the solid, SolidCells) is outside the
+/// solid and not in the result, so the other faces (an open patch; its border lies
+/// outside the solid) are corefined
 /// with the solid, and each patch between intersection edges is kept by one point test:
 /// the model's patches inside the solid, the solid's patches inside the whole model.
 /// CGAL's Boolean does the same on the whole model — boxing and sorting every face and

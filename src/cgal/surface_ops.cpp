@@ -99,8 +99,13 @@ Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t sp
   // pair found in both is counted once. One core's work was 3.5 s of a 1M-triangle load.
   std::vector<std::vector<Mesh::Face_index>> halves(1);
   if (mesh.triangles.size() >= split_from && !mesh.triangles.empty()) {
-    const Box3 box = bounding_box(mesh.vertices);
-    const Vec3 size = box.size();
+    Vec3 low = mesh.vertices[0], high = mesh.vertices[0];  // src/cgal links no core code
+    for (const Vec3& p : mesh.vertices)
+      for (int a = 0; a < 3; ++a) {
+        low[a] = std::min(low[a], p[a]);
+        high[a] = std::max(high[a], p[a]);
+      }
+    const Vec3 size = high - low;
     const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
     std::vector<double> lo(mesh.triangles.size()), hi(mesh.triangles.size()), centre(mesh.triangles.size());
     for (size_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -111,10 +116,9 @@ Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t sp
     }
     std::nth_element(centre.begin(), centre.begin() + std::ptrdiff_t(centre.size() / 2), centre.end());
     const double split = centre[centre.size() / 2];
+    const double pad = 1e-9 * (std::abs(split) + size[axis]);  // the halves overlap by a margin
     halves.assign(2, {});
     for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-      // CGAL's boxes are closed and rounded outwards; the halves overlap by a margin.
-      const double pad = 1e-9 * (std::abs(split) + size[axis]);
       if (lo[f] <= split + pad) halves[0].push_back(Mesh::Face_index(uint32_t(f)));
       if (hi[f] >= split - pad) halves[1].push_back(Mesh::Face_index(uint32_t(f)));
     }

@@ -409,16 +409,20 @@ Status precheck_obj_faces(const std::string& text, const std::string& name) {
   return Ok{};
 }
 
+bool is_binary_stl(const std::string& path, std::uintmax_t size) {
+  const std::string head = read_prefix(path, 84);
+  uint32_t n = 0;
+  if (head.size() == 84) std::memcpy(&n, head.data() + 80, 4);
+  return head.size() == 84 && size == 84 + 50 * static_cast<std::uintmax_t>(n);
+}
+
 Status precheck_file(const std::string& path, const std::string& display_name, MeshFormat format,
                      std::uintmax_t size) {
   switch (format) {
     case MeshFormat::Stl: {
       Status st = precheck_stl(path, display_name, size);
       if (!st) return st;
-      const std::string head = read_prefix(path, 84);
-      uint32_t n = 0;
-      if (head.size() == 84) std::memcpy(&n, head.data() + 80, 4);
-      if (size == 84 + 50 * static_cast<std::uintmax_t>(n)) return Ok{};  // binary: floats are checked later
+      if (is_binary_stl(path, size)) return Ok{};  // binary: floats are checked later
       break;
     }
     case MeshFormat::Off: {

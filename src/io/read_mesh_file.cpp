@@ -1,8 +1,6 @@
 // read_mesh_file.cpp — picks the reader by extension, after checks every reader needs.
 #include <algorithm>
 #include <cctype>
-#include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -62,13 +60,7 @@ Result<ReadMesh> read_mesh_file(const std::string& path) {
   if (format == MeshFormat::Gltf || format == MeshFormat::Glb)
     return read_with_tinygltf(path, name, format);
   if (format == MeshFormat::Ply) return read_ply(path, name);
-  if (format == MeshFormat::Stl && size >= 84) {
-    std::ifstream in(path, std::ios::binary);
-    char head[84];
-    uint32_t n = 0;
-    if (in.read(head, 84)) std::memcpy(&n, head + 80, 4);
-    if (size == 84 + 50 * std::uintmax_t(n)) return read_binary_stl(path, name);  // as precheck_file decides
-  }
+  if (format == MeshFormat::Stl && is_binary_stl(path, size)) return read_binary_stl(path, name);
   return read_with_openmesh(path, name, format);
 }
 

@@ -40,6 +40,9 @@ Result<ReadMesh> read_with_tinygltf(const std::string& path, const std::string& 
 Result<ReadMesh> read_binary_stl(const std::string& path, const std::string& display_name);
 /// PLY (ASCII, binary either endianness) by our own bounds-checked reader.
 Result<ReadMesh> read_ply(const std::string& path, const std::string& display_name);
+/// True when the file's size is 84 + 50 × the triangle count in its header: binary STL,
+/// whatever the header's text says (precheck_file and read_mesh_file decide by this).
+bool is_binary_stl(const std::string& path, std::uintmax_t size);
 /// Cheap structural checks before a library parser sees the bytes: declared counts against
 /// the file size, so a lying header is a clear error rather than a huge allocation or a hang.
 Status precheck_file(const std::string& path, const std::string& display_name, MeshFormat format,

@@ -192,7 +192,7 @@ Result<CutReport> cut_parts(const TriMesh& model, const std::vector<PartSolid>& 
           break;
         }
         failures[i] += std::string(failures[i].empty() ? "" : "; ") + name + ": " + results[i].error().message;
-        if (pieces && t != Try::Near) {
+        if (pieces) {  // the near faces' Boolean is the same solid: the whole model's would be too
           in_pieces[i] = 1;
           failures[i] += ", a clean cut in pieces: no other kernel tried";
           break;

@@ -113,9 +113,14 @@ TEST(CorefineNear, TheCutStageUsesItAndKeepsTheVolume) {
   b.mesh = l_solid(0.3, -0.2, 0.5);
   auto cut = cut_parts(model, {a, b}, CsgMethod::Auto);
   ASSERT_TRUE(cut) << cut.error().message;
-  for (const CutPart& p : cut.value().parts) {
+  const cgal::CorefineModel prepared(model);
+  for (size_t k = 0; k < 2; ++k) {
+    const CutPart& p = cut.value().parts[k];
     EXPECT_EQ(p.method, "epick-near");
     expect_clean(p.mesh);
+    auto whole = prepared.intersect(k == 0 ? a.mesh : b.mesh, false);
+    ASSERT_TRUE(whole) << whole.error().message;
+    EXPECT_NEAR(p.volume_mm3, signed_volume(whole.value()), 1e-5);  // after float32 rounding
   }
 }
 

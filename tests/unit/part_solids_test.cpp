@@ -163,8 +163,9 @@ TEST(PartSolids, ZeroClearanceKeepsTheWholeModel) {
   EXPECT_NE(cut.error().message.find("part 1"), std::string::npos) << cut.error().message;
   // A clean cut in pieces is the shape, not the arithmetic: the exact kernels are not
   // tried on it (they would spend their time and give the same pieces).
-  EXPECT_NE(cut.error().message.find("epick: 5 components, a clean cut in pieces"), std::string::npos)
+  EXPECT_NE(cut.error().message.find("epick-near: 5 components, a clean cut in pieces"), std::string::npos)
       << cut.error().message;
+  EXPECT_EQ(cut.error().message.find("; epick:"), std::string::npos) << cut.error().message;
   EXPECT_EQ(cut.error().message.find("epeck"), std::string::npos) << cut.error().message;
   EXPECT_EQ(cut.error().message.find("nef"), std::string::npos) << cut.error().message;
 }
