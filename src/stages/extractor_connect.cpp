@@ -162,39 +162,59 @@ bool Extractor::remainder_connected(const std::vector<uint8_t>& in_set) {
 }
 
 bool Extractor::absorb_cut_off(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_piece, int d, int64_t max_size) {
+  // The regions of what the piece leaves of the remainder, each as its lowest cell and its
+  // size (kept: no allocation per call).
+  std::vector<std::pair<CellIndex, int64_t>>& regions = regions_;
+  std::vector<CellIndex>& queue = region_queue_;
+  // The region of `start` in breadth-first order into `queue` (counted); its lowest cell.
+  auto flood = [&](CellIndex start) {
+    const uint32_t s = next_stamp();
+    queue.assign(1, start);
+    stamp_[size_t(start)] = s;
+    CellIndex lowest = start;
+    for (size_t h = 0; h < queue.size(); ++h)
+      for (int e = 0; e < 6; ++e) {
+        const CellIndex q = step(queue[h], e);
+        if (in_r(q) && !in_piece[size_t(q)] && stamp_[size_t(q)] != s) {
+          stamp_[size_t(q)] = s;
+          queue.push_back(q);
+          lowest = std::min(lowest, q);
+        }
+      }
+    clock_->add(int64_t(queue.size()));
+    return lowest;
+  };
   for (int round = 0; round < 4; ++round) {
-    // The regions of the remainder minus the piece; the largest stays the remainder.
-    std::vector<CellIndex> first;  // one cell per region
-    std::vector<int64_t> size;
+    // The largest region stays the remainder. The remainder is one region, so each of them
+    // touches the piece: they are searched from the piece's remainder neighbours, not from
+    // a scan of the grid (most of this function's time on Table 1's grids), and then taken
+    // in the order of their lowest cells, which is the order a scan would meet them in:
+    // the kept region and the growth are the same, and so is the counted work.
+    regions.clear();
     // A cell was seen when its stamp lies in [s0, now]: no wrap of the stamps may fall
-    // inside this scan (each region takes one), so wrap them now if one could.
+    // inside this search (each region takes one), so wrap them now if one could.
     if (stamp_value_ > UINT32_MAX - uint32_t(cells_) - 1) {
       std::fill(stamp_.begin(), stamp_.end(), 0);
       stamp_value_ = 0;
     }
     const uint32_t s0 = stamp_value_ + 1;
-    for (int64_t c = 0; c < cells_; ++c) {
-      if (!in_r(CellIndex(c)) || in_piece[size_t(c)] || (stamp_[size_t(c)] >= s0 && stamp_[size_t(c)] <= stamp_value_)) continue;
-      first.push_back(CellIndex(c));
-      size.push_back(reach(CellIndex(c), [&](CellIndex q) { return in_r(q) && !in_piece[size_t(q)]; }));
-    }
-    if (first.size() <= 1) return !first.empty();
-    const size_t keep = size_t(std::max_element(size.begin(), size.end()) - size.begin());
+    for (CellIndex c : piece)
+      for (int e = 0; e < 6; ++e) {
+        const CellIndex start = step(c, e);
+        if (!in_r(start) || in_piece[size_t(start)] || (stamp_[size_t(start)] >= s0 && stamp_[size_t(start)] <= stamp_value_))
+          continue;
+        const CellIndex lowest = flood(start);
+        regions.push_back({lowest, int64_t(queue.size())});
+      }
+    if (regions.size() <= 1) return !regions.empty();
+    std::sort(regions.begin(), regions.end());
+    size_t keep = 0;  // the first of the largest
+    for (size_t k = 1; k < regions.size(); ++k)
+      if (regions[k].second > regions[keep].second) keep = k;
     std::vector<CellIndex> grown;
-    for (size_t k = 0; k < first.size(); ++k) {
+    for (size_t k = 0; k < regions.size(); ++k) {
       if (k == keep) continue;
-      const uint32_t s = next_stamp();
-      std::vector<CellIndex> queue{first[k]};
-      stamp_[size_t(first[k])] = s;
-      for (size_t h = 0; h < queue.size(); ++h)
-        for (int e = 0; e < 6; ++e) {
-          const CellIndex q = step(queue[h], e);
-          if (in_r(q) && !in_piece[size_t(q)] && stamp_[size_t(q)] != s) {
-            stamp_[size_t(q)] = s;
-            queue.push_back(q);
-          }
-        }
-      clock_->add(int64_t(queue.size()));
+      flood(regions[k].first);
       for (CellIndex q : queue) {
         in_piece[size_t(q)] = 1;
         grown.push_back(q);
