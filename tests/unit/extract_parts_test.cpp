@@ -183,6 +183,33 @@ TEST(ExtractParts, SameSeedSameLayout) {
   EXPECT_EQ(a.value().layout.directions, b.value().layout.directions);
 }
 
+// The search's layouts pinned on a build-volume case where pieces often cut the remainder
+// (6,602 absorb_cut_off calls over these seeds): a change made for speed must leave every
+// decision as it was. The values are those of the search before absorb_cut_off lost its
+// grid scan (3cf2d61); absorb_cut_off searching the regions from the last piece cell only
+// changes all three, while the property tests above still pass. A deliberate change of the
+// search updates them (and says so).
+TEST(ExtractParts, TheSearchsLayoutsArePinned) {
+  auto fnv = [](const PartLayout& l) {
+    uint64_t h = 1469598103934665603ull;
+    auto mix = [&](uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+    for (PartId p : l.labels) mix(uint64_t(p));
+    for (int8_t d : l.directions) mix(uint64_t(uint8_t(d)));
+    return h;
+  };
+  const uint64_t expected[] = {18301729337814780246ull, 18229455109067567280ull, 11629405225013911354ull};
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    ExtractOptions o;
+    o.parts = 6;
+    o.seed = seed;
+    o.build_volume = {4, 4, 5};
+    o.time_limit_s = 600;
+    auto r = extract_parts({6, 6, 5}, box_domain({6, 6, 5}), o);
+    ASSERT_TRUE(r) << "seed " << seed << ": " << r.error().message;
+    EXPECT_EQ(fnv(r.value().layout), expected[seed - 1]) << "seed " << seed;
+  }
+}
+
 TEST(ExtractParts, TooFewVoxelsIsAnHonestError) {
   ExtractOptions o;
   o.parts = 20;
