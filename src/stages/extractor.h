@@ -227,8 +227,8 @@ class Extractor {
   bool removal_keeps_remainder_connected(const std::vector<CellIndex>& cells, std::vector<uint8_t>& in_set);
   /// The remainder minus the piece falls apart: every region but the largest joins the
   /// piece (closed under rays along d) until one region remains. The remainder must be one
-  /// region (the search keeps it so), so that every region touches the piece. False when none remains,
-  /// the piece grows past max_size, or it does not settle in a few rounds.
+  /// region (the search keeps it so), so that every region touches the piece. False when
+  /// none remains, the piece grows past max_size, or it does not settle in a few rounds.
   bool absorb_cut_off(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_piece, int d, int64_t max_size);
   /// Whether the remainder minus `in_set` is non-empty and face-connected.
   bool remainder_connected(const std::vector<uint8_t>& in_set);
@@ -297,9 +297,9 @@ class Extractor {
   std::vector<int32_t> slot_;  // expand(): frontier slot of a cell, -1 when none
   std::vector<int8_t> owner_;  // neighbours_joined(): which search reached a cell
   std::vector<uint8_t> swept_;  // stranded_cells(): 1 in the sweep, 2 joined
-  std::array<std::vector<CellIndex>, 6> join_queue_;
+  std::array<std::vector<CellIndex>, 6> join_queue_;  // neighbours_joined(): one search per neighbour
   std::vector<std::pair<CellIndex, int64_t>> regions_;  // absorb_cut_off(): lowest cell, size
-  std::vector<CellIndex> region_queue_;  // neighbours_joined(): one search per neighbour
+  std::vector<CellIndex> region_queue_;  // absorb_cut_off(): the region being flooded
   std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights
   std::vector<CellIndex> ray_scratch_;  // expand(): a frontier cell's ray
   SearchClock own_clock_;

@@ -187,8 +187,8 @@ TEST(ExtractParts, SameSeedSameLayout) {
 // (6,602 absorb_cut_off calls over these seeds): a change made for speed must leave every
 // decision as it was. The values are those of the search before absorb_cut_off lost its
 // grid scan (3cf2d61); absorb_cut_off searching the regions from the last piece cell only
-// changes all three, while the property tests above still pass. A deliberate change of the
-// search updates them (and says so).
+// changes all three, while every other ExtractParts test but one still passes. A deliberate
+// change of the search updates them (and says so).
 TEST(ExtractParts, TheSearchsLayoutsArePinned) {
   auto fnv = [](const PartLayout& l) {
     uint64_t h = 1469598103934665603ull;
