@@ -96,12 +96,10 @@ int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2) 
   return int(std::ceil(longest_mm / (volume_mm3 / area_mm2) - 1e-9));
 }
 
-Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCallback& on_stage) {
-  // The part search runs on counted work (search_clock.h): its budgets, and so its
-  // results, are the same on every machine.
-  SearchClock clock;
-  PipelineOptions options = given;
-  if (!options.extraction.clock) options.extraction.clock = &clock;
+namespace {
+
+/// run_pipeline with the search clock set.
+Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const StageCallback& on_stage) {
   SearchClock& search_clock = *options.extraction.clock;
   if (!options.auto_resolution || options.grid.voxel_size_mm > 0) return run_pipeline_once(options, on_stage);
   // Finer and finer grids when no layout is found: a thin model has too few internal
@@ -181,6 +179,20 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
                         (fit ? "a larger build volume (--printer, --build-volume) or a smaller --margin, "
                              : "fewer parts (--parts), a larger --group-size, ") +
                         "a longer --time-limit, or another --seed");
+}
+
+}  // namespace
+
+Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCallback& on_stage) {
+  // The part search runs on counted work (search_clock.h): its budgets, and so its
+  // results, are the same on every machine.
+  SearchClock clock;
+  PipelineOptions options = given;
+  if (!options.extraction.clock) options.extraction.clock = &clock;
+  const double entered = options.extraction.clock->seconds();
+  auto r = run_pipeline_grids(options, on_stage);
+  if (r) r.value().search_counted_s = options.extraction.clock->seconds() - entered;
+  return r;
 }
 
 namespace {

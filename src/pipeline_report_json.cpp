@@ -61,6 +61,7 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
           {"build_volume_voxels", r.build_volume_voxels},
           {"boundary_margin_voxels", r.boundary_margin_voxels},
           {"restarts", r.parts.restarts},
+          {"search_counted_s", r.search_counted_s},
           {"balance_moves", r.parts.balance_moves},
           {"internal_size_ratio", r.parts.size_ratio},
           {"size_ratio", size_ratio(layout)},

@@ -102,6 +102,10 @@ struct PipelineResult {
   bool has_parts = false;
   std::array<int, 3> build_volume_voxels{0, 0, 0};  ///< what the internal parts must fit
   ExtractResult parts;          ///< the final layout (internal parts + attached voxels)
+  /// The part search's counted work over the whole run, every grid, count and round tried,
+  /// in search seconds (search_clock.h): the same on every machine, so the measure to
+  /// compare changes to the search by (the report's parts.search_counted_s).
+  double search_counted_s = 0;
   PartLayout initial_layout;    ///< the internal parts as extracted
   AttachReport attach;
   SeamReport seams;

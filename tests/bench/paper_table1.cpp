@@ -5,7 +5,10 @@
 // length ratio (longest part side / longest model side), verification, and the paper's
 // time and ratio beside ours. With --nef, the CSG stage is run again with Nef on the same
 // parts and the Nef / corefinement time ratio printed.
-//   interlock_paper_table1 INDEX [SEEDS] [--nef]     (INDEX 0..5; --header for the header)
+// With --search, only the part search's counted seconds per seed (search_clock.h: the same
+// on every machine), summed over the seeds that found parts: the measure to compare changes
+// to the search by, free of the machine's noise.
+//   interlock_paper_table1 INDEX [SEEDS] [--nef | --search]  (INDEX 0..5; --header for the header)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +20,7 @@
 #include "interlock/cut_parts.h"
 #include "interlock/load_mesh.h"
 #include "interlock/pipeline.h"
+#include "interlock/search_clock.h"
 #include "interlock/timer.h"
 #include "paper_models.h"
 
@@ -52,6 +56,7 @@ int main(int argc, char** argv) {
   const int index = argc > 1 ? std::atoi(argv[1]) : 0;
   const int seeds = argc > 2 ? std::atoi(argv[2]) : 3;
   const bool nef = argc > 3 && std::strcmp(argv[3], "--nef") == 0;
+  const bool search = argc > 3 && std::strcmp(argv[3], "--search") == 0;
   const std::string dir = bench::models_dir();
   if (dir.empty() || index < 0 || index > 5) {
     std::printf("../shared/data/models is absent or the index is not 0..5\n");
@@ -71,10 +76,24 @@ int main(int argc, char** argv) {
   std::vector<double> total, ratio;
   int ok = 0;
   double nef_ratio = 0;
+  // --search: the part search's counted seconds per seed (search_clock.h), failures too.
+  std::vector<double> counted;
+  std::string per_seed;
   for (int seed = 1; seed <= seeds; ++seed) {
     p.grid.seed = uint64_t(seed);
+    SearchClock clock;  // from 0, as run_pipeline's own
+    if (search) p.extraction.clock = &clock;
     auto r = run_pipeline(p);
-    if (!r || !r.value().verification.ok) continue;
+    p.extraction.clock = nullptr;
+    const bool found = r && r.value().verification.ok;
+    if (search) {
+      char cell[32];
+      std::snprintf(cell, sizeof cell, " %.2f%s", clock.seconds(), found ? "" : "!");
+      per_seed += cell;
+      if (found) counted.push_back(clock.seconds());
+      continue;
+    }
+    if (!found) continue;
     ++ok;
     double sum = 0;
     for (const StageTime& t : r.value().timings) {
@@ -97,6 +116,13 @@ int main(int argc, char** argv) {
       const double t_nef = watch.lap();
       if (core && exact) nef_ratio = t_nef / t_core;
     }
+  }
+  if (search) {
+    double sum = 0;
+    for (double c : counted) sum += c;
+    std::printf("%-13s %d/%d found, counted search s summed %.1f, median %.2f; per seed (! none found):%s\n", m.name,
+                int(counted.size()), seeds, sum, median(counted), per_seed.c_str());
+    return 0;
   }
   std::printf("%-13s %5d %6.0f", m.name, paper.parts, limit);
   for (const char* s : kStages) std::printf(" %8.3f", median(stage[s]));

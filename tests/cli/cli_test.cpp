@@ -110,6 +110,8 @@ TEST(Cli, RunReportsVoxelizationAsJsonAndDumpsFiles) {
   const int64_t total = j["voxels"]["total"];
   EXPECT_EQ(j["voxels"]["internal"].get<int64_t>() + j["voxels"]["boundary"].get<int64_t>(), total);
   EXPECT_GT(j["timings_s"]["total"].get<double>(), 0);
+  // The search's counted work: some, and (below) the same again with the same seed.
+  EXPECT_GT(j["parts"]["search_counted_s"].get<double>(), 0);
   // The dump holds one 8-vertex cube per non-empty voxel.
   std::ifstream ply(dump + "/voxels.ply");
   std::string line;
