@@ -13,7 +13,7 @@ interlock_target_flags(interlock_cgal)
 
 # OpenMesh and tinygltf live only here (src/io).
 add_library(interlock_io STATIC io/openmesh_reader.cpp io/gltf_reader.cpp io/read_mesh_file.cpp
-  io/format_precheck.cpp io/ply_reader.cpp io/stl_binary_reader.cpp io/three_mf.cpp io/write_glb.cpp io/write_png.cpp io/write_stl.cpp)
+  io/format_precheck.cpp io/obj_reader.cpp io/ply_reader.cpp io/stl_binary_reader.cpp io/three_mf.cpp io/write_glb.cpp io/write_png.cpp io/write_stl.cpp)
 target_include_directories(interlock_io PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_io PRIVATE OpenMeshCore TinyGLTF::TinyGLTF lib3mf::lib3mf PNG::PNG)
 interlock_target_flags(interlock_io)

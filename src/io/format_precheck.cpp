@@ -333,8 +333,8 @@ int64_t count_nonfinite_text_vertices(const std::string& text, MeshFormat format
   auto skip_blank = [&] {
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
   };
-  if (format == MeshFormat::Obj || format == MeshFormat::Stl) {
-    const std::string key = format == MeshFormat::Obj ? "v" : "vertex";
+  if (format == MeshFormat::Stl) {
+    const std::string key = "vertex";
     while (p < end) {
       skip_blank();
       if (static_cast<size_t>(end - p) > key.size() && std::equal(key.begin(), key.end(), p) &&
@@ -381,34 +381,6 @@ int64_t count_nonfinite_text_vertices(const std::string& text, MeshFormat format
 
 }  // namespace
 
-/// OBJ face lines: every corner ("v", "v/vt", "v//vn", "v/vt/vn") starts with a vertex
-/// index. OpenMesh's reader asserts (and aborts the process) on a corner like "/2" that
-/// has none, so such a face is named here first. Tokens after '#' are a comment.
-Status precheck_obj_faces(const std::string& text, const std::string& name) {
-  size_t line = 0;
-  for (size_t pos = 0; pos < text.size();) {
-    const size_t eol = std::min(text.find('\n', pos), text.size());
-    ++line;
-    size_t p = text.find_first_not_of(" \t\r", pos);
-    if (p < eol && text[p] == 'f' && p + 1 < eol && (text[p + 1] == ' ' || text[p + 1] == '\t')) {
-      for (p += 1;;) {
-        p = text.find_first_not_of(" \t\r", p);
-        if (p >= eol || text[p] == '#') break;
-        size_t q = p;
-        while (q < eol && text[q] != ' ' && text[q] != '\t' && text[q] != '\r') ++q;
-        const std::string corner = text.substr(p, q - p);
-        const size_t digit = (corner[0] == '-' || corner[0] == '+') ? 1 : 0;
-        if (digit >= corner.size() || !std::isdigit(static_cast<unsigned char>(corner[digit])))
-          return invalid(name, "malformed OBJ: line " + std::to_string(line) + ": face corner '" + corner.substr(0, 32) +
-                                   "' has no vertex index");
-        p = q;
-      }
-    }
-    pos = eol + 1;
-  }
-  return Ok{};
-}
-
 bool is_binary_stl(const std::string& path, std::uintmax_t size) {
   const std::string head = read_prefix(path, 84);
   uint32_t n = 0;
@@ -432,15 +404,11 @@ Status precheck_file(const std::string& path, const std::string& display_name, M
       break;
     }
     case MeshFormat::Ply: return precheck_ply(path, display_name, size);
-    case MeshFormat::Obj: {
-      Status st = precheck_obj_faces(read_all(path), display_name);
-      if (!st) return st;
-      break;
-    }
+    case MeshFormat::Obj:  // read_obj checks as it reads
     case MeshFormat::Gltf:
     case MeshFormat::Glb: return Ok{};
   }
-  // Text STL, OBJ, OFF: coordinates that are not finite.
+  // Text STL, OFF: coordinates that are not finite.
   const int64_t bad = count_nonfinite_text_vertices(read_all(path), format);
   if (bad > 0)
     return invalid(display_name, std::string("non-finite coordinates: ") + std::to_string(bad) +

@@ -1,4 +1,4 @@
-// openmesh_reader.cpp — STL/OBJ/OFF/PLY through OpenMesh's readers, into a raw soup.
+// openmesh_reader.cpp — ASCII STL and OFF through OpenMesh's readers, into a raw soup.
 //
 // OpenMesh's own mesh kernels cannot hold what validation must see (non-manifold edges,
 // flipped faces: add_face reports "complex edge" and silently duplicates vertices, see

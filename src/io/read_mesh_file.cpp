@@ -55,6 +55,7 @@ Result<ReadMesh> read_mesh_file(const std::string& path) {
                       name + ": unsupported format '" + ext +
                           "' (expected .stl, .obj, .off, .ply, .gltf or .glb)");
 
+  if (format == MeshFormat::Obj) return read_obj(path, name);  // its own checks, in its one pass
   Status pre = precheck_file(path, name, format, size);
   if (!pre) return pre.error();
   if (format == MeshFormat::Gltf || format == MeshFormat::Glb)

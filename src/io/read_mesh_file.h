@@ -23,8 +23,8 @@ struct ReadMesh {
   std::vector<std::string> warnings;
 };
 
-/// Reads ASCII STL, OBJ, OFF through OpenMesh, binary STL and PLY (ASCII, binary) by our
-/// own readers and glTF/GLB
+/// Reads ASCII STL and OFF through OpenMesh, binary STL, OBJ and PLY (ASCII, binary) by
+/// our own readers and glTF/GLB
 /// through tinygltf (node transforms applied, all triangle primitives). Polygons are
 /// fan-triangulated. Errors (ErrorCode::InvalidInput) start with the file's name.
 Result<ReadMesh> read_mesh_file(const std::string& path);
@@ -38,6 +38,9 @@ Result<ReadMesh> read_with_tinygltf(const std::string& path, const std::string& 
 /// soup OpenMesh's reader gives (corners welded by position in order of first use, facets
 /// whose corners weld together skipped), without its std::map.
 Result<ReadMesh> read_binary_stl(const std::string& path, const std::string& display_name);
+/// OBJ in one pass by our own reader: the soup OpenMesh's reader gives (see obj_reader.cpp),
+/// with the defects it passed over silently named.
+Result<ReadMesh> read_obj(const std::string& path, const std::string& display_name);
 /// PLY (ASCII, binary either endianness) by our own bounds-checked reader.
 Result<ReadMesh> read_ply(const std::string& path, const std::string& display_name);
 /// True when the file's size is 84 + 50 × the triangle count in its header: binary STL,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,19 @@ namespace {
 using test::TempDir;
 
 RawMesh cube() { return test::make_box({0, 0, 0}, {10, 20, 30}); }
+
+/// The files of ../shared/data/models and ../shared/data/bad that `keep` accepts, sorted
+/// (none when ../shared is absent).
+template <class Keep>
+std::vector<std::string> shared_files(Keep keep) {
+  std::vector<std::string> out;
+  if (const std::string shared = test::shared_data_dir(); !shared.empty())
+    for (const char* dir : {"/models", "/bad"})
+      for (const auto& e : std::filesystem::directory_iterator(shared + dir))
+        if (keep(e)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 void expect_cube(const std::string& path, const char* format) {
   MeshCheck c = check_mesh_file(path, {});
@@ -75,14 +89,10 @@ TEST(Readers, BinaryStlReadsAsOpenMeshReadsIt) {
   flat.vertices = {{0, 0, 0}, {1, 0, 0}};
   flat.triangles = {{0, 0, 1}, {1, 1, 1}};
   cases.emplace_back("flat.stl", flat);
-  std::vector<std::string> shared_files;  // and every binary STL of ../shared/data
-  if (const std::string shared = test::shared_data_dir(); !shared.empty())
-    for (const char* dir : {"/models", "/bad"})
-      for (const auto& e : std::filesystem::directory_iterator(shared + dir))
-        if (e.path().extension() == ".stl" && io::is_binary_stl(e.path().string(), e.file_size()))
-          shared_files.push_back(e.path().string());
-  std::sort(shared_files.begin(), shared_files.end());
-  for (const std::string& f : shared_files) cases.emplace_back(f, RawMesh{});
+  for (const std::string& f : shared_files([](const std::filesystem::directory_entry& e) {  // and every binary STL
+         return e.path().extension() == ".stl" && io::is_binary_stl(e.path().string(), e.file_size());
+       }))
+    cases.emplace_back(f, RawMesh{});
   for (const auto& [name, mesh] : cases) {
     const bool shared = name.find('/') != std::string::npos;
     const std::string path = shared ? name : d.file(name);
@@ -94,6 +104,63 @@ TEST(Readers, BinaryStlReadsAsOpenMeshReadsIt) {
       EXPECT_EQ(ours.error().message, theirs.error().message) << name;
       continue;
     }
+    EXPECT_GT(ours.value().mesh.triangles.size(), 0u) << name;
+    EXPECT_EQ(ours.value().mesh.vertices, theirs.value().mesh.vertices) << name;
+    EXPECT_EQ(ours.value().mesh.triangles, theirs.value().mesh.triangles) << name;
+  }
+}
+
+TEST(Readers, ObjReadsAsOpenMeshReadsIt) {
+  // Our OBJ reader replaced OpenMesh's for speed (one pass instead of two through string
+  // streams); on every file OpenMesh reads right it must hand load_mesh the same soup:
+  // coordinates rounded to float, quads fanned, negative and v/vt/vn corners, repeated
+  // corners dropped, a face with fewer than three distinct corners skipped, every other
+  // record ignored.
+  TempDir d;
+  std::vector<std::pair<std::string, std::string>> cases;
+  cases.emplace_back("mixed.obj",
+                     "# leading comment\r\n"
+                     "mtllib none.mtl\r\n"
+                     "o thing\ng part\ns 1\nusemtl red\n"
+                     "v 0.1 0.2 0.30000000000000004\n"
+                     "  v\t1.000000059604645 0 0 1.0\n"
+                     "v 0 1 0 0.5 0.5 0.5\n"
+                     "v 1 1 0\r\n"
+                     "vt 0 0\nvt 1 0 0\nvn 0 0 1\nvp 0.5\n"
+                     "f 1/1/1 2/2/1 3/1/1\n"
+                     "f 2//1 4//1 3//1 # a comment\n"
+                     "f -4 -3 -1 -2\n"
+                     "f 1 1 2 3\n"
+                     "f 1 2 1\n"
+                     "v 0 0 1e-3\n"
+                     "f 5 1 2\n"
+                     "l 1 2\n"
+                     "f +1 2 5\n");
+  std::string polygon = "v 0 0 0\n";
+  char record[96];
+  for (int i = 0; i < 40; ++i) {
+    std::snprintf(record, sizeof record, "v %.9f %.9f 0\n", std::cos(i * 0.157), std::sin(i * 0.157));
+    polygon += record;
+  }
+  polygon += "f";
+  for (int i = 2; i <= 41; ++i) {
+    std::snprintf(record, sizeof record, i % 7 == 0 ? " %d 2" : " %d", i);  // 2 repeated
+    polygon += record;
+  }
+  polygon += "\n";
+  cases.emplace_back("polygon.obj", polygon);
+  for (const std::string& f : shared_files([](const std::filesystem::directory_entry& e) {  // and every OBJ
+         return e.path().extension() == ".obj";
+       }))
+    cases.emplace_back(f, std::string());
+  for (const auto& [name, text] : cases) {
+    const bool shared = name.find('/') != std::string::npos;
+    const std::string path = shared ? name : d.file(name);
+    if (!shared) test::write_text(path, text);
+    auto ours = io::read_obj(path, name);
+    auto theirs = io::read_with_openmesh(path, name, io::MeshFormat::Obj);
+    ASSERT_TRUE(ours) << name << ": " << ours.error().message;
+    ASSERT_TRUE(theirs) << name << ": " << theirs.error().message;
     EXPECT_GT(ours.value().mesh.triangles.size(), 0u) << name;
     EXPECT_EQ(ours.value().mesh.vertices, theirs.value().mesh.vertices) << name;
     EXPECT_EQ(ours.value().mesh.triangles, theirs.value().mesh.triangles) << name;
@@ -418,6 +485,26 @@ TEST(Readers, FuzzPlyTimeoutEndHeaderWithoutNewline) {
   test::write_text(d.file("t.ply"), "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
                                     "property float y\nproperty float z\nend_headerdddddddddddddddd");
   EXPECT_EQ(error_of(d.file("t.ply")), "t.ply: malformed PLY: 'end_header' is not a line of its own");
+}
+
+TEST(Readers, ObjDefectsOpenMeshPassedOverAreNamed) {
+  TempDir d;
+  // A vertex without three numbers: OpenMesh skipped it, shifting every later index.
+  test::write_text(d.file("short.obj"), "v 0 0 0\nv 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
+  EXPECT_EQ(error_of(d.file("short.obj")), "short.obj: malformed OBJ: line 2: a vertex needs three coordinates");
+  // Indices past either end, and an index too large for any mesh, stay bad indices (never
+  // merged as repeated corners, never wrapped around).
+  test::write_text(d.file("far.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\nf 0 0 3\nf 1 2 99999999999999999999\n");
+  const MeshCheck far = check_mesh_file(d.file("far.obj"), {});
+  ASSERT_TRUE(far.error);
+  EXPECT_EQ(far.error->message, "far.obj: out-of-range or negative face indices: 4");
+  // A face line of a million corners is read in n log n, not n^2.
+  std::string big = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
+  for (int i = 0; i < 1000000; ++i) big += (i % 3 == 0 ? " 1" : i % 3 == 1 ? " 2" : " 3");
+  test::write_text(d.file("big.obj"), big + "\n");
+  auto read = io::read_obj(d.file("big.obj"), "big.obj");
+  ASSERT_TRUE(read);
+  EXPECT_EQ(read.value().mesh.triangles.size(), 1u);
 }
 
 // Found by fuzz_read_obj in CI (obj-crash-21145c63...; minimised: "f /2"): a face corner
