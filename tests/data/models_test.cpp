@@ -177,6 +177,32 @@ TEST(SharedModels, AutomaticCountTriesAFinerGridForAThinModel) {
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
 }
 
+// The run report's search seconds count every grid's work, not only the grid that found
+// the parts: Fertility's grid of 12 fails every count it tries before the grid of 18
+// finds 2 parts (after almost no work: 0.004 s by itself), and each failure's counted
+// seconds are in its outcome ("... found in 1.2 s").
+TEST(SharedModels, TheSearchSecondsCountEveryGridTried) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  test::CommandResult r = test::run_interlock({dir + "/models/fertility.off", "--longest", "200", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  double failed = 0;
+  int failures = 0;
+  for (const auto& t : j["part_count"]["tried"]) {
+    const std::string outcome = t["outcome"];
+    const size_t at = outcome.find(" found in ");
+    if (t["resolution"] != 12 || at == std::string::npos) continue;
+    failed += std::stod(outcome.substr(at + 10));
+    ++failures;
+  }
+  ASSERT_GE(failures, 2) << j["part_count"].dump();
+  EXPECT_EQ(j["part_count"]["tried"].back()["resolution"], 18);
+  const double counted = j["parts"]["search_counted_s"];
+  EXPECT_GE(counted, failed - 0.05 * failures);  // each outcome rounds to 0.1 s
+  EXPECT_LE(counted, 1.01 * j["options"]["time_limit_s"].get<double>());  // the run's whole budget
+}
+
 // A tight volume: the torus at 300 mm into the MINI (170 mm with the margin) needs three
 // to four times the lower bound of 4 parts. The counts climb by half as many again after
 // each failure, and the count found is bisected down: what is kept is the smallest count
