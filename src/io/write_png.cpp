@@ -26,7 +26,9 @@ Result<std::string> png_bytes(const Image& image) {
     return make_error(ErrorCode::Internal, "PNG: libpng could not write the image");
   }
   png_set_write_fn(png, &out, append, flush);
-  png_set_compression_level(png, 9);
+  // zlib's default level: 9 took 166 ms for the bunny's 960 x 720 preview (its filtered
+  // rows, best of 5), 6 takes 17 ms for a file 4% larger (98 -> 102 KB).
+  png_set_compression_level(png, 6);
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
