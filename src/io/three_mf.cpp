@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string>
 
 namespace interlock::io {
 namespace {
@@ -31,6 +32,26 @@ std::string last_error(NMR::PLib3MFBase* on) {
   if (on && NMR::lib3mf_getlasterror(on, &code, &message) == LIB3MF_OK && message) return message;
   return "lib3mf error " + std::to_string(code);
 }
+
+/// lib3mf's export callbacks (NMR_ExportStream_Callback.h: 0 for success) on a string:
+/// writes at the position, which seeks move (the ZIP writer goes back to fill in headers).
+struct ByteSink {
+  std::string bytes;
+  uint64_t at = 0;
+  static uint32_t write(const uint8_t* data, uint32_t count, void* user) {
+    ByteSink& s = *static_cast<ByteSink*>(user);
+    if (s.at + count > s.bytes.size()) s.bytes.resize(size_t(s.at + count));
+    std::memcpy(s.bytes.data() + s.at, data, count);
+    s.at += count;
+    return 0;
+  }
+  static uint32_t seek(uint64_t position, void* user) {
+    ByteSink& s = *static_cast<ByteSink*>(user);
+    if (position > s.bytes.size()) return 1;
+    s.at = position;
+    return 0;
+  }
+};
 
 /// A UUID of the 3MF production extension's form, fixed by the index (version 4 bits).
 std::string uuid_for(unsigned kind, unsigned index) {
@@ -165,11 +186,13 @@ Result<std::string> three_mf_bytes(const std::vector<ThreeMfObject>& objects) {
   Handle writer;
   if (NMR::lib3mf_model_querywriter(model.p, "3mf", reinterpret_cast<NMR::PLib3MFModelWriter**>(&writer.p)) != LIB3MF_OK)
     return fail("writer", model.p);
-  ULONG64 size = 0;
-  if (NMR::lib3mf_writer_getstreamsize(writer.p, &size) != LIB3MF_OK) return fail("stream size", writer.p);
-  std::string bytes(size_t(size), '\0');
-  if (NMR::lib3mf_writer_writetobuffer(writer.p, reinterpret_cast<BYTE*>(bytes.data()), size) != LIB3MF_OK)
+  // Written once, into a growing buffer: lib3mf_writer_getstreamsize (what writetobuffer
+  // needs first) writes the whole file, deflate included, only to count its bytes.
+  ByteSink sink;
+  if (NMR::lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(&ByteSink::write),
+                                         reinterpret_cast<void*>(&ByteSink::seek), &sink) != LIB3MF_OK)
     return fail("write", writer.p);
+  std::string bytes = std::move(sink.bytes);
   if (Status st = check_read_back(bytes, objects); !st) return st.error();
   return bytes;
 }
