@@ -13,6 +13,7 @@
 #include "detail/sha256.h"
 #include "detail/voxel_components.h"
 #include "interlock/output_folder.h"
+#include "interlock/parallel.h"
 #include "interlock/timer.h"
 #include "interlock/render_preview.h"
 #include "io/three_mf.h"
@@ -282,8 +283,12 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   // 6, begun now: mesh saliency reads only the checked input (r.input_mesh, unchanged from
   // here on), so it runs beside the deformation, which is mostly one core's work; step 6
   // waits for it. (The future's destructor waits too, on every early return.)
+  // It leaves the deformation a core of its own: two saliency threads beside it made three
+  // on the two cores of the machine Table 1 is measured on.
+  SaliencyOptions beside = options.saliency;
+  if (beside.max_threads == 0) beside.max_threads = std::max(1u, worker_count() - 1);
   std::future<MeshSaliency> saliency_job =
-      std::async(std::launch::async, [&r, &options] { return compute_mesh_saliency(r.input_mesh, options.saliency); });
+      std::async(std::launch::async, [&r, beside] { return compute_mesh_saliency(r.input_mesh, beside); });
   auto deformed_or = deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample);
   GridOptions grid_options = options.grid;
   for (int retry = 1; retry <= 2 && !deformed_or && deformed_or.error().code == ErrorCode::GeometryFailure; ++retry) {

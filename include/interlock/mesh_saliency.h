@@ -27,6 +27,7 @@ namespace interlock {
 struct SaliencyOptions {
   double epsilon_fraction = 0.003;  ///< eps as a fraction of the bounding-box diagonal
   size_t max_vertices = 50000;      ///< above this, evaluate on a subset (see above)
+  unsigned max_threads = 0;         ///< 0: worker_count(); the result is the same with any
 };
 
 struct MeshSaliency {

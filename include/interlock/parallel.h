@@ -17,10 +17,12 @@ inline unsigned worker_count() {
   return std::clamp(n, 1u, 8u);
 }
 
-/// Calls body(i) for i in [0, n) on up to worker_count() threads.
+/// Calls body(i) for i in [0, n) on up to worker_count() threads, or up to `max_threads`
+/// when that is not 0 (a loop that runs beside other work leaves it its cores).
 template <class Body>
-void parallel_for(size_t n, Body&& body) {
-  const unsigned threads = unsigned(std::min<size_t>(worker_count(), n));
+void parallel_for(size_t n, Body&& body, unsigned max_threads = 0) {
+  const unsigned most = max_threads > 0 ? std::min(max_threads, worker_count()) : worker_count();
+  const unsigned threads = unsigned(std::min<size_t>(most, n));
   if (threads <= 1) {
     for (size_t i = 0; i < n; ++i) body(i);
     return;

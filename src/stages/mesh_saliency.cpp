@@ -140,7 +140,7 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
       }
       for (size_t k = 0; k < 8; ++k) g[i][k] = den[k] > 0 ? num[k] / den[k] : 0.0;
     }
-  });
+  }, options.max_threads);
   double total_neighbours = 0;
   for (size_t n : neighbours) total_neighbours += double(n);
   out.mean_neighbours = total_neighbours / double(points.size());
@@ -156,7 +156,7 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
       const double q[3] = {mesh.vertices[i].x, mesh.vertices[i].y, mesh.vertices[i].z};
       tree.knnSearch(q, 1, &idx, &d2);
       nearest[i] = idx;
-    });
+    }, options.max_threads);
   }
   std::vector<double> magnitudes(curvature.size());
   for (size_t i = 0; i < curvature.size(); ++i) magnitudes[i] = std::abs(curvature[i]);

@@ -95,6 +95,21 @@ TEST(MeshSaliency, SubsetEvaluationAboveTheVertexBudget) {
   EXPECT_LT(std::acos(std::clamp(p.x / norm(p), -1.0, 1.0)), 0.4);
 }
 
+TEST(MeshSaliency, TheSameOnOneThreadAsOnAll) {
+  // The pipeline runs it on one thread fewer than the machine has, beside the deformation:
+  // every vertex's sums must come out bit for bit as on all threads, with or without the
+  // subset (whose nearest-point lookups run in parallel too).
+  const TriMesh m = bumpy_sphere(0.8);
+  for (size_t budget : {size_t(50000), m.vertices.size() / 4}) {
+    SaliencyOptions all, one;
+    all.max_vertices = one.max_vertices = budget;
+    one.max_threads = 1;
+    const MeshSaliency a = compute_mesh_saliency(m, all), b = compute_mesh_saliency(m, one);
+    EXPECT_EQ(a.per_vertex, b.per_vertex) << budget;
+    EXPECT_EQ(a.mean_neighbours, b.mean_neighbours) << budget;
+  }
+}
+
 TEST(SaliencyGraph, VoxelMeansAndProducts) {
   GridSpec spec;
   spec.origin = {0, 0, 0};
