@@ -19,8 +19,10 @@ struct SelfIntersections {
 /// Face pairs that intersect other than along a shared edge or vertex. Precondition: the
 /// mesh is an edge-manifold polygon mesh with consistent orientation (it may be open).
 /// From `split_from` faces on, two halves of the mesh are checked side by side (the same
-/// pairs; the default is where the second thread pays for itself).
-Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t split_from = 100000);
+/// pairs; the default is where the second thread pays for itself: `--check`, best of 11,
+/// the bunny's 30k faces 0.108 s whole against 0.084 s in halves; at 6-10k faces, Duck and
+/// Max Planck, either way within the noise).
+Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t split_from = 20000);
 
 struct RepairedMesh {
   TriMesh mesh;
