@@ -2,6 +2,7 @@
 // released on every path.
 #include "io/three_mf.h"
 
+#include <Common/Platform/NMR_ExportStream_Callback.h>
 #include <Model/COM/NMR_DLLInterfaces.h>
 
 #include <cmath>
@@ -35,17 +36,19 @@ std::string last_error(NMR::PLib3MFBase* on) {
 
 /// lib3mf's export callbacks (NMR_ExportStream_Callback.h: 0 for success) on a string:
 /// writes at the position, which seeks move (the ZIP writer goes back to fill in headers).
+/// The callbacks have lib3mf's own types exactly (nfUint64 is unsigned long long, not
+/// uint64_t's unsigned long): lib3mf calls them through ExportStream_*CallbackType.
 struct ByteSink {
   std::string bytes;
   uint64_t at = 0;
-  static uint32_t write(const uint8_t* data, uint32_t count, void* user) {
+  static NMR::nfUint32 write(NMR::nfByte* data, NMR::nfUint32 count, void* user) {
     ByteSink& s = *static_cast<ByteSink*>(user);
     if (s.at + count > s.bytes.size()) s.bytes.resize(size_t(s.at + count));
     std::memcpy(s.bytes.data() + s.at, data, count);
     s.at += count;
     return 0;
   }
-  static uint32_t seek(uint64_t position, void* user) {
+  static NMR::nfUint32 seek(NMR::nfUint64 position, void* user) {
     ByteSink& s = *static_cast<ByteSink*>(user);
     if (position > s.bytes.size()) return 1;
     s.at = position;
@@ -189,8 +192,10 @@ Result<std::string> three_mf_bytes(const std::vector<ThreeMfObject>& objects) {
   // Written once, into a growing buffer: lib3mf_writer_getstreamsize (what writetobuffer
   // needs first) writes the whole file, deflate included, only to count its bytes.
   ByteSink sink;
-  if (NMR::lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(&ByteSink::write),
-                                         reinterpret_cast<void*>(&ByteSink::seek), &sink) != LIB3MF_OK)
+  NMR::ExportStream_WriteCallbackType write = &ByteSink::write;
+  NMR::ExportStream_SeekCallbackType seek = &ByteSink::seek;
+  if (NMR::lib3mf_writer_writetocallback(writer.p, reinterpret_cast<void*>(write),
+                                         reinterpret_cast<void*>(seek), &sink) != LIB3MF_OK)
     return fail("write", writer.p);
   std::string bytes = std::move(sink.bytes);
   if (Status st = check_read_back(bytes, objects); !st) return st.error();
