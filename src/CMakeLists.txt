@@ -24,6 +24,7 @@ add_library(interlock_core STATIC
   assert_fail.cpp
   detail/mesh_topology.cpp
   detail/weld_vertices.cpp
+  detail/split_long_edges.cpp
   detail/ray_parity.cpp
   detail/voxel_components.cpp
   detail/mean_curvature.cpp

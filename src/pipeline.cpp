@@ -289,7 +289,18 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   if (beside.max_threads == 0) beside.max_threads = std::max(1u, worker_count() - 1);
   std::future<MeshSaliency> saliency_job =
       std::async(std::launch::async, [&r, beside] { return compute_mesh_saliency(r.input_mesh, beside); });
-  auto deformed_or = deform_fragments(std::move(loaded.mesh), std::move(choice.grid), options.deform, options.grid.sample);
+  // CGAL's isotropic remeshing can fold a coarse input at a sharp crease (Table 1's
+  // low-poly rabbit on 3 of 8 seeds): the same grid is then deformed again on split edges,
+  // which cannot fold, before another placement is tried.
+  // (`mesh` is the input, r.input_mesh, or a copy of it.)
+  auto deform_on = [&](TriMesh mesh, const VoxelGrid& grid) {
+    auto d = deform_fragments(std::move(mesh), grid, options.deform, options.grid.sample);
+    if (d || d.error().code != ErrorCode::GeometryFailure || options.deform.remesh != RemeshMethod::Isotropic) return d;
+    DeformOptions split = options.deform;
+    split.remesh = RemeshMethod::Split;
+    return deform_fragments(TriMesh(r.input_mesh), grid, split, options.grid.sample);
+  };
+  auto deformed_or = deform_on(std::move(loaded.mesh), choice.grid);
   GridOptions grid_options = options.grid;
   for (int retry = 1; retry <= 2 && !deformed_or && deformed_or.error().code == ErrorCode::GeometryFailure; ++retry) {
     grid_options.seed += 0x2545f4914f6cdd1dull;
@@ -302,7 +313,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
     r.grid_trials = int(choice.trials.size());
     r.chosen_trial = choice.chosen_trial;
     r.before_deformation = count(choice.grid);
-    deformed_or = deform_fragments(TriMesh(r.input_mesh), std::move(choice.grid), options.deform, options.grid.sample);
+    deformed_or = deform_on(TriMesh(r.input_mesh), choice.grid);
   }
   if (!deformed_or) return deformed_or.error();
   DeformedModel deformed = std::move(deformed_or.value());

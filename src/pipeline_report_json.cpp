@@ -283,6 +283,7 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
        {{"fragments_moved", d.fragments_moved},
         {"iterations", d.iterations},
         {"rounds", d.rounds},
+        {"remesh", remesh_method_name(d.remesh)},
         {"faces_remeshed", d.faces_remeshed},
         {"faces_after", d.faces_after},
         {"max_displacement_mm", d.max_displacement_mm},

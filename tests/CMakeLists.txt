@@ -16,6 +16,7 @@ add_executable(interlock_unit_tests
   unit/topology_test.cpp
   unit/sample_voxels_test.cpp
   unit/deform_fragments_test.cpp
+  unit/split_long_edges_test.cpp
   unit/classify_voxels_test.cpp
   unit/choose_grid_test.cpp
   unit/mesh_saliency_test.cpp

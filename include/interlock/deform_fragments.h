@@ -8,8 +8,8 @@
 // with Vc, N, r the centroid, mean outward normal and bounding radius of the surface
 // triangles that bound the fragment, recomputed every iteration, until the fragment is gone
 // from its voxel. Before that, the surface around the undesired voxels is remeshed
-// (CGAL isotropic remeshing) to triangles about one sample spacing long, so the motion
-// stays local. Rounds of (find undesired voxels, deform, re-sample) repeat until none is
+// (CGAL isotropic remeshing, or longest-edge bisection: DeformOptions::remesh) to
+// triangles about one sample spacing long, so the motion stays local. Rounds of (find undesired voxels, deform, re-sample) repeat until none is
 // left or the round budget ends.
 // Postconditions: the mesh is closed, manifold, and free of self-intersections (checked
 // around every moved vertex); the VoxelGrid is the analysis of the deformed mesh.
@@ -26,8 +26,19 @@
 
 namespace interlock {
 
+/// How the surface around the voxels to fix is made fine before Eq. (1) moves it.
+enum class RemeshMethod : uint8_t {
+  Isotropic,  ///< CGAL's isotropic remeshing: regular triangles, but its vertices slide over
+              ///< the surface, and on a coarse input with sharp creases that can fold it
+  Split,      ///< longest-edge bisection: no vertex moves, the surface cannot fold; never
+              ///< coarsens (more faces for the later stages on a fine input)
+};
+
+const char* remesh_method_name(RemeshMethod m);
+
 struct DeformOptions {
   bool enabled = true;
+  RemeshMethod remesh = RemeshMethod::Isotropic;
   double alpha = 0.01;          ///< Eq. (1) step factor (paper: 0.01)
   int max_iterations = 400;     ///< per fragment
   int max_rounds = 6;           ///< deform + re-sample rounds
@@ -38,6 +49,7 @@ struct DeformOptions {
 struct DeformReport {
   int64_t tiny_before = 0, disconnected_before = 0;
   int64_t tiny_after = 0, disconnected_after = 0;
+  RemeshMethod remesh = RemeshMethod::Isotropic;  ///< the method used
   int64_t faces_remeshed = 0;   ///< input faces replaced by remeshing
   int64_t faces_after = 0;      ///< faces of the deformed mesh
   int64_t fragments_moved = 0;

@@ -10,6 +10,7 @@
 #include "cgal/surface_ops.h"
 #include "interlock/timer.h"
 #include "detail/ray_parity.h"
+#include "detail/split_long_edges.h"
 #include "detail/voxel_components.h"
 
 namespace interlock {
@@ -306,10 +307,13 @@ std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& 
 
 }  // namespace
 
+const char* remesh_method_name(RemeshMethod m) { return m == RemeshMethod::Split ? "split" : "isotropic"; }
+
 Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const DeformOptions& options,
                                        const SampleOptions& sample_options) {
   DeformedModel out;
   DeformReport& rep = out.report;
+  rep.remesh = options.remesh;
   rep.tiny_before = grid.count_tiny();
   rep.disconnected_before = grid.count_disconnected();
   const GridSpec spec = grid.spec;
@@ -340,10 +344,16 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
     Stopwatch watch;
     const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, pending, remeshed_cells, target_edge);
     if (!coarse.empty()) {
-      auto remeshed = cgal::remesh_isotropic(mesh, coarse, target_edge, options.remesh_iterations);
-      if (!remeshed) return remeshed.error();
+      if (options.remesh == RemeshMethod::Split) {
+        // CGAL's remesher splits what is longer than 4/3 of its target: the same bound.
+        if (!detail::split_long_edges(mesh, coarse, 4.0 / 3.0 * target_edge).complete)
+          return make_error(ErrorCode::GeometryFailure, "splitting long edges did not finish");
+      } else {
+        auto remeshed = cgal::remesh_isotropic(mesh, coarse, target_edge, options.remesh_iterations);
+        if (!remeshed) return remeshed.error();
+        mesh = std::move(remeshed).value();
+      }
       rep.faces_remeshed += int64_t(coarse.size());
-      mesh = std::move(remeshed).value();
       for (CellIndex c : pending) {
         mark_around(spec, c, changed_cells);
         mark_around(spec, c, remeshed_around);

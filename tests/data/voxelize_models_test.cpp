@@ -5,6 +5,9 @@
 #include <algorithm>
 
 #include "cgal/surface_ops.h"
+#include "interlock/choose_grid.h"
+#include "interlock/deform_fragments.h"
+#include "interlock/load_mesh.h"
 #include "interlock/pipeline.h"
 #include "support/fixtures.h"
 
@@ -47,6 +50,40 @@ TEST_P(TableModels, DeformationLeavesNoTinyOrDisconnectedVoxel) {
 
 const TableModel kTable[] = {{"duck.obj", 11},  {"bimba.obj", 11},  {"max_planck.obj", 11},
                              {"bunny.obj", 12}, {"rabbit.off", 16}, {"buddha_head.obj", 16}};
+
+// Table 1's low-poly rabbit (902 faces) at 200 mm, grid of 16, seed 3: CGAL's isotropic
+// remeshing folds its surface at a crease, so the final check fails the deformation. The
+// same grid is deformed again on split edges, and that one is kept: no other placement.
+TEST(TableRabbit, AFoldingRemeshKeepsTheGridTheSeedChose) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions o;
+  o.input = dir + "/models/rabbit.off";
+  const Vec3 size = check_mesh_file(o.input, LoadOptions{}).report.bbox_mm.size();
+  o.load.scale = 200.0 / std::max({size.x, size.y, size.z});
+  o.grid.resolution = 16;
+  o.grid.seed = 3;
+  o.stop_before_extraction = true;
+  auto r = run_pipeline(o);
+  ASSERT_TRUE(r) << r.error().message;
+  const PipelineResult& p = r.value();
+  ASSERT_EQ(p.deformation.remesh, RemeshMethod::Split)
+      << "isotropic remeshing no longer folds this case (another CGAL?): choose another seed";
+  for (const std::string& w : p.warnings) EXPECT_EQ(w.find("another placement"), std::string::npos) << w;
+  EXPECT_GT(p.deformation.fragments_moved, 0);
+  EXPECT_EQ(p.after_deformation.tiny, 0);
+  EXPECT_EQ(p.after_deformation.disconnected, 0);
+  EXPECT_FALSE(cgal::does_self_intersect(p.model));
+  EXPECT_NEAR(signed_volume(p.model), p.input.volume_mm3, 0.02 * p.input.volume_mm3);
+  // The isotropic remesh on that grid does fail: the case is what it says.
+  DeformOptions iso = o.deform;
+  iso.remesh = RemeshMethod::Isotropic;
+  auto grid = choose_grid(p.input_mesh, o.grid);
+  ASSERT_TRUE(grid);
+  auto folded = deform_fragments(p.input_mesh, grid.value().grid, iso, o.grid.sample);
+  ASSERT_FALSE(folded);
+  EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
+}
 
 INSTANTIATE_TEST_SUITE_P(Table1, TableModels, ::testing::ValuesIn(kTable), [](const auto& param_info) {
   std::string n = param_info.param.file;

@@ -54,6 +54,35 @@ TEST(DeformFragments, PushesATinyCapOutOfItsVoxel) {
   EXPECT_EQ(off.value().mesh.vertices, ball.vertices);
 }
 
+TEST(DeformFragments, SplitEdgesPushTheCapOutWithoutMovingTheRest) {
+  // The cap above on a coarse ball (the remesh has long edges to split): with longest-edge
+  // bisection instead of isotropic remeshing, the cap goes and the solid stays valid.
+  const double r = 2;
+  TriMesh ball = solid(test::translated(test::make_sphere(r, 24, 12), {2.5, 2.5, 3.015 - r}));
+  const GridSpec spec = unit_grid(5, 5, 4);
+  VoxelGrid grid = sample_voxels(ball, spec, {});
+  ASSERT_GT(grid.count_tiny(), 0);
+  DeformOptions split;
+  split.remesh = RemeshMethod::Split;
+  auto out = deform_fragments(ball, grid, split, {});
+  ASSERT_TRUE(out) << out.error().message;
+  const DeformedModel& d = out.value();
+  EXPECT_EQ(d.report.remesh, RemeshMethod::Split);
+  EXPECT_GT(d.report.faces_remeshed, 0);
+  EXPECT_GT(d.report.faces_after, int64_t(ball.triangles.size()));
+  EXPECT_GE(d.report.fragments_moved, 1);
+  EXPECT_EQ(d.grid.count_tiny(), 0);
+  EXPECT_EQ(d.grid.count_disconnected(), 0);
+  // Splitting moves no vertex: every input vertex is still there, at the same place
+  // unless Eq. (1) moved it (near a fragment, within its displacement).
+  size_t kept = 0;
+  for (size_t v = 0; v < ball.vertices.size(); ++v) kept += d.mesh.vertices[v] == ball.vertices[v];
+  // (193 of 266 here; isotropic remeshing in its place keeps 121.)
+  EXPECT_GT(10 * kept, 6 * ball.vertices.size()) << kept << " of " << ball.vertices.size();
+  EXPECT_NEAR(signed_volume(d.mesh), signed_volume(ball), 0.03 * signed_volume(ball));
+  expect_valid_solid(d.mesh);
+}
+
 // The same cap on a hollow ball whose inner wall is 0.018 below the outer one: the thin
 // shell leaves tiny voxels all round, and many of the pushes that would remove them carry
 // the outer wall through the inner one. The check around each move's faces must undo
