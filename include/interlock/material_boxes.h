@@ -13,6 +13,7 @@
 // `reach` box, so the bound stays an upper bound.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -25,8 +26,22 @@ namespace interlock {
 struct MaterialBox {
   Vec3 lo{1, 1, 1}, hi{0, 0, 0};
   bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
-  void add(const MaterialBox& b);
-  void add(const Vec3& p);
+  // Inline: the part search unites boxes in its inner loops.
+  void add(const Vec3& p) {
+    if (empty()) {
+      lo = hi = p;
+      return;
+    }
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+  void add(const MaterialBox& b) {
+    if (b.empty()) return;
+    add(b.lo);
+    add(b.hi);
+  }
 };
 
 /// Per cell (x fastest): the bound of the material a part owning that cell can hold after

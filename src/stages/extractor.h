@@ -85,6 +85,32 @@ class Extractor {
     for (int64_t c = 0; c < cells_; ++c)
       xyz_[size_t(c)] = {int32_t(c % dims[0]), int32_t((c / dims[0]) % dims[1]), int32_t(c / (int64_t(dims[0]) * dims[1]))};
     stride_ = {1, dims[0], dims[0] * dims[1]};
+    // step() as a table: one load instead of a coordinate test per call (the searches'
+    // breadth-first loops take most of their time there).
+    neighbour_.resize(size_t(cells_) * 6);
+    for (int64_t c = 0; c < cells_; ++c)
+      for (int d = 0; d < 6; ++d) {
+        const int a = d >> 1, v = xyz_[size_t(c)][size_t(a)];
+        CellIndex q = -1;
+        if (d & 1) {
+          if (v > 0) q = CellIndex(c - stride_[size_t(a)]);
+        } else if (v + 1 < dims_[size_t(a)]) {
+          q = CellIndex(c + stride_[size_t(a)]);
+        }
+        neighbour_[size_t(c) * 6 + size_t(d)] = q;
+      }
+    // locally_connected_without()'s 3x3x3 block: the index offsets of its 27 cells and, per
+    // cell, which of them are in the grid (the centre left out).
+    block_.assign(size_t(cells_), 0);
+    for (int i = 0; i < 27; ++i)
+      block_offset_[size_t(i)] = CellIndex((i / 9 - 1) * stride_[2] + ((i / 3) % 3 - 1) * stride_[1] + (i % 3 - 1));
+    for (int64_t c = 0; c < cells_; ++c)
+      for (int i = 0; i < 27; ++i) {
+        const int x = xyz_[size_t(c)][0] + i % 3 - 1, y = xyz_[size_t(c)][1] + (i / 3) % 3 - 1,
+                  z = xyz_[size_t(c)][2] + i / 9 - 1;
+        if (i != 13 && x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2])
+          block_[size_t(c)] |= 1u << i;
+      }
     const bool reach = o.reach && o.reach->size() == size_t(cells_) && o.build_volume_reach[0] > 0;
     for (int a = 0; a < 3; ++a) limit_[size_t(a)] = reach ? o.build_volume_reach[size_t(a)] : o.build_volume[size_t(a)];
     has_limit_ = limit_[0] > 0;
@@ -132,11 +158,8 @@ class Extractor {
   double spent() const { return clock_->seconds() - start_; }
 
  private:
-  CellIndex step(CellIndex c, int d) const {
-    const int a = d >> 1, v = xyz_[size_t(c)][size_t(a)];
-    if (d & 1) return v == 0 ? -1 : c - stride_[size_t(a)];
-    return v + 1 >= dims_[size_t(a)] ? -1 : c + stride_[size_t(a)];
-  }
+  /// The face neighbour of c along d (+x, -x, +y, -y, +z, -z), or -1 outside the grid.
+  CellIndex step(CellIndex c, int d) const { return neighbour_[size_t(c) * 6 + size_t(d)]; }
   bool in_r(CellIndex c) const { return c >= 0 && label_[size_t(c)] == 0; }
   /// Whether cells whose boxes unite to `b` fit the build volume (always without one).
   bool fits(const MaterialBox& b) const { return !has_limit_ || fits_build_volume(b, limit_, slack_); }
@@ -200,7 +223,8 @@ class Extractor {
   template <class Inside>
   int64_t reach(CellIndex start, Inside&& inside) {
     const uint32_t s = next_stamp();
-    std::vector<CellIndex> queue{start};
+    std::vector<CellIndex>& queue = reach_queue_;  // kept: no allocation per call
+    queue.assign(1, start);
     stamp_[size_t(start)] = s;
     for (size_t h = 0; h < queue.size(); ++h)
       for (int d = 0; d < 6; ++d) {
@@ -277,6 +301,9 @@ class Extractor {
   std::array<int, 3> dims_;
   std::vector<std::array<int32_t, 3>> xyz_;  // per cell: x, y, z
   std::array<CellIndex, 3> stride_{0, 0, 0};
+  std::vector<CellIndex> neighbour_;  // per cell, per direction: step()
+  std::vector<uint32_t> block_;       // per cell: its 3x3x3 block's cells in the grid (bits)
+  std::array<CellIndex, 27> block_offset_{};
   const std::vector<uint8_t>& domain_;
   ExtractOptions o_;
   Rng rng_;
@@ -302,6 +329,10 @@ class Extractor {
   std::vector<CellIndex> region_queue_;  // absorb_cut_off(): the region being flooded
   std::vector<double> tree_;   // expand(): Fenwick tree of frontier weights
   std::vector<CellIndex> ray_scratch_;  // expand(): a frontier cell's ray
+  std::vector<CellIndex> reach_queue_;  // reach()
+  std::vector<CellIndex> sweep_, sweep_queue_;  // stranded_cells()
+  std::vector<CellIndex> path_queue_;   // path_to()
+  mutable std::vector<CellIndex> rays_scratch_;  // close_under_rays()
   SearchClock own_clock_;
   SearchClock* clock_;
   double start_ = 0;

@@ -22,53 +22,51 @@ int Extractor::remaining_neighbours(CellIndex c, const std::vector<uint8_t>& rem
 int Extractor::locally_connected_without(CellIndex c, const std::vector<uint8_t>& removed) {
   // The cell's remaining face neighbours must be joined to each other through remainder
   // cells that are not removed. Checked inside the 3x3x3 block around the cell only.
-  CellIndex targets[6];
-  const int count = remaining_neighbours(c, removed, targets);
+  // The block's cells as bits, index (z+1)*9 + (y+1)*3 + (x+1); a face neighbour along d
+  // is bit 13 + kFaceBit[d].
+  static constexpr int kFaceBit[6] = {1, -1, 3, -3, 9, -9};
+  uint32_t targets = 0;
+  int count = 0;
+  for (int d = 0; d < 6; ++d) {
+    const CellIndex q = step(c, d);
+    if (in_r(q) && !removed[size_t(q)]) {
+      targets |= 1u << (13 + kFaceBit[d]);
+      ++count;
+    }
+  }
   clock_->add(4);
   if (count <= 1) return 1;
-  // Constant-time first: are the neighbours joined inside the 3x3x3 block? The block's
-  // live cells as bits (index (z+1)*9 + (y+1)*3 + (x+1)), flooded from the first neighbour.
-  {
-    const int x0 = coord(c, 0), y0 = coord(c, 1), z0 = coord(c, 2);
-    uint32_t alive = 0;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = x0 + dx, y = y0 + dy, z = z0 + dz;
-          if ((!dx && !dy && !dz) || x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) continue;
-          const CellIndex q = (z * dims_[1] + y) * dims_[0] + x;
-          if (in_r(q) && !removed[size_t(q)]) alive |= 1u << ((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1));
-        }
-    auto bit_of = [&](CellIndex q) {
-      const int dx = coord(q, 0) - x0, dy = coord(q, 1) - y0, dz = coord(q, 2) - z0;
-      return 1u << ((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1));
-    };
-    // Face neighbours within the block, per bit.
-    static const std::array<uint32_t, 27> kNeighbours = [] {
-      std::array<uint32_t, 27> nb{};
-      for (int i = 0; i < 27; ++i) {
-        const int x = i % 3, y = (i / 3) % 3, z = i / 9;
-        if (x > 0) nb[size_t(i)] |= 1u << (i - 1);
-        if (x < 2) nb[size_t(i)] |= 1u << (i + 1);
-        if (y > 0) nb[size_t(i)] |= 1u << (i - 3);
-        if (y < 2) nb[size_t(i)] |= 1u << (i + 3);
-        if (z > 0) nb[size_t(i)] |= 1u << (i - 9);
-        if (z < 2) nb[size_t(i)] |= 1u << (i + 9);
-      }
-      return nb;
-    }();
-    uint32_t seen = bit_of(targets[0]), frontier = seen;
-    while (frontier) {
-      const int i = __builtin_ctz(frontier);
-      frontier &= frontier - 1;
-      const uint32_t add = kNeighbours[size_t(i)] & alive & ~seen;
-      seen |= add;
-      frontier |= add;
-    }
-    uint32_t want = 0;
-    for (int t = 1; t < count; ++t) want |= bit_of(targets[t]);
-    if ((seen & want) == want) return 1;
+  // Constant-time first: are the neighbours joined inside the block? Its live cells
+  // (those of the grid: block_[c]), flooded from the first neighbour.
+  uint32_t alive = 0;
+  for (uint32_t in = block_[size_t(c)]; in; in &= in - 1) {
+    const int i = __builtin_ctz(in);
+    const CellIndex q = c + block_offset_[size_t(i)];
+    if (in_r(q) && !removed[size_t(q)]) alive |= 1u << i;
   }
+  // Face neighbours within the block, per bit.
+  static const std::array<uint32_t, 27> kNeighbours = [] {
+    std::array<uint32_t, 27> nb{};
+    for (int i = 0; i < 27; ++i) {
+      const int x = i % 3, y = (i / 3) % 3, z = i / 9;
+      if (x > 0) nb[size_t(i)] |= 1u << (i - 1);
+      if (x < 2) nb[size_t(i)] |= 1u << (i + 1);
+      if (y > 0) nb[size_t(i)] |= 1u << (i - 3);
+      if (y < 2) nb[size_t(i)] |= 1u << (i + 3);
+      if (z > 0) nb[size_t(i)] |= 1u << (i - 9);
+      if (z < 2) nb[size_t(i)] |= 1u << (i + 9);
+    }
+    return nb;
+  }();
+  uint32_t seen = targets & (~targets + 1), frontier = seen;  // the first neighbour (lowest bit)
+  while (frontier) {
+    const int i = __builtin_ctz(frontier);
+    frontier &= frontier - 1;
+    const uint32_t add = kNeighbours[size_t(i)] & alive & ~seen;
+    seen |= add;
+    frontier |= add;
+  }
+  if ((seen & targets) == targets) return 1;
   return -1;  // joined, if at all, outside the block: the caller asks neighbours_joined()
 }
 
@@ -233,7 +231,8 @@ int64_t Extractor::stranded_cells(const std::vector<CellIndex>& piece, const std
   swept_.resize(size_t(cells_), 0);
   // The sweep: every cell ahead of a piece cell along d up to the next piece cell (ahead of
   // the rear-most cell of each column), walked once per column run.
-  std::vector<CellIndex> sweep;
+  std::vector<CellIndex>& sweep = sweep_;  // kept: no allocation per call
+  sweep.clear();
   int64_t steps = 0;
   for (CellIndex c : piece)
     for (CellIndex q = step(c, d); q >= 0 && !in_piece[size_t(q)]; q = step(q, d)) {
@@ -244,7 +243,8 @@ int64_t Extractor::stranded_cells(const std::vector<CellIndex>& piece, const std
       }
     }
   // Joined: next to the piece or an earlier piece, or to a joined sweep cell.
-  std::vector<CellIndex> queue;
+  std::vector<CellIndex>& queue = sweep_queue_;
+  queue.clear();
   for (CellIndex q : sweep)
     for (int e = 0; e < 6; ++e) {
       const CellIndex w = step(q, e);

@@ -13,7 +13,7 @@ namespace interlock::detail {
 
 void Extractor::close_under_rays(std::vector<CellIndex>& set, std::vector<uint8_t>& in_set, int d) const {
   const size_t n = set.size();
-  std::vector<CellIndex> r;
+  std::vector<CellIndex>& r = rays_scratch_;
   for (size_t i = 0; i < n; ++i) {
     r.clear();
     ray(set[i], d, r);
@@ -36,7 +36,8 @@ std::vector<CellIndex> Extractor::path_to(const std::vector<CellIndex>& sources,
                                  const std::vector<uint8_t>& blocked) {
   const uint32_t s = next_stamp();
   parent_.resize(size_t(cells_));
-  std::vector<CellIndex> queue;
+  std::vector<CellIndex>& queue = path_queue_;  // kept: no allocation per call
+  queue.clear();
   for (CellIndex c : sources) {
     stamp_[size_t(c)] = s;
     parent_[size_t(c)] = -1;
@@ -93,15 +94,18 @@ bool Extractor::block_along(std::vector<CellIndex>& piece, std::vector<uint8_t>&
   std::vector<CellIndex> best;
   CellIndex best_c = -1;
   double best_score = INFINITY;
-  std::vector<uint8_t> blocked(forbid.size());
+  std::vector<uint8_t> blocked(forbid.size()), in_add;
+  std::vector<CellIndex> grown;
+  MaterialBox piece_box;  // the box of piece + grown, for box_fits() without a copy
+  for (CellIndex c : piece) piece_box.add(box_[size_t(c)]);
   for (const Pair& p : pairs) {
     blocked = forbid;
     below(p.c, d, blocked);  // a piece cell below the blocker would push it out on the way
     if (blocked[size_t(p.b)]) continue;
     std::vector<CellIndex> add = in_piece[size_t(p.b)] ? std::vector<CellIndex>{} : path_to(piece, p.b, blocked);
     if (!in_piece[size_t(p.b)] && add.empty()) continue;
-    std::vector<uint8_t> in_add(in_piece);
-    std::vector<CellIndex> grown;
+    in_add = in_piece;
+    grown.clear();
     for (CellIndex c : add)
       if (!in_add[size_t(c)]) {
         in_add[size_t(c)] = 1;
@@ -118,9 +122,11 @@ bool Extractor::block_along(std::vector<CellIndex>& piece, std::vector<uint8_t>&
     // Connectivity of the remainder: unmark the grown cells and remove them one by one.
     for (CellIndex c : grown) in_add[size_t(c)] = 0;
     if (!removal_keeps_remainder_connected(grown, in_add)) continue;
-    std::vector<CellIndex> all(piece);
-    all.insert(all.end(), grown.begin(), grown.end());
-    if (!box_fits(all)) continue;
+    if (has_limit_) {
+      MaterialBox b = piece_box;
+      for (CellIndex c : grown) b.add(box_[size_t(c)]);
+      if (!fits(b)) continue;
+    }
     if (score < best_score) {
       best_score = score;
       best = grown;

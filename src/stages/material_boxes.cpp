@@ -6,23 +6,6 @@
 
 namespace interlock {
 
-void MaterialBox::add(const Vec3& p) {
-  if (empty()) {
-    lo = hi = p;
-    return;
-  }
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = std::min(lo[a], p[a]);
-    hi[a] = std::max(hi[a], p[a]);
-  }
-}
-
-void MaterialBox::add(const MaterialBox& b) {
-  if (b.empty()) return;
-  add(b.lo);
-  add(b.hi);
-}
-
 bool fits_build_volume(const MaterialBox& box, const std::array<double, 3>& limit_mm, double slack_mm) {
   if (box.empty()) return true;
   std::array<double, 3> e{box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z};
