@@ -81,8 +81,27 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     for (int round = first_round; round < rounds; ++round)
       can_extract[size_t(round - first_round)] =
           set_round(round) && static_cast<bool>(check_room_for_parts(r.grid.dims, internal, extract));
+  const auto can = [&](int round) { return can_extract[size_t(round - first_round)] != 0; };
+  // Before the reach round, one set without a margin on a short budget (kProbeShare of the
+  // time): the reach round's boxes are the tightest, and where the volume is loose it can
+  // spend its whole share finding nothing that margin 0 finds at once (Table 1's Bimba: the
+  // reach round failed its 5 s on 6 of 16 seeds, margin 0 then found parts in 0.1-1.1 s).
+  // Only a set whose every voxel attaches over normal or strong connections ends the
+  // rounds there; any other is kept as a candidate and the rounds go on as without it, so
+  // a tight volume, where margin-0 layouts attach worse (the Duck in a MINI at 300 mm), still
+  // gets the reach round. The margin-0 round later goes on with the next seed.
+  struct Step {
+    int round;
+    bool probe;
+  };
+  std::vector<Step> steps;
+  const bool probe = limited && first_round < 0 && can(0);
+  if (probe) steps.push_back({0, true});
+  for (int round = first_round; round < rounds; ++round) steps.push_back({round, false});
   std::optional<Error> last_error;
-  for (int round = first_round; round < rounds && !(have && r.attach.ok()); ++round) {
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const int round = steps[k].round;
+    const bool last = k + 1 == steps.size();
     const int margin = round < 0 ? 0 : round;
     auto volume = set_round(round);
     if (!volume) {
@@ -91,23 +110,28 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
     }
     attach.owner = round < 0 ? &owners : nullptr;  // attach as the reach round planned
     const double left = options.extraction.time_limit_s - (extract.clock->seconds() - rounds_started);
-    const auto shares = std::count(can_extract.begin() + (round - first_round), can_extract.end(), uint8_t(1));
+    int64_t shares = 0;
+    for (size_t j = k; j < steps.size(); ++j) shares += !steps[j].probe && can(steps[j].round);
     extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / double(std::max<int64_t>(shares, 1));
+    if (steps[k].probe) extract.time_limit_s = std::min(extract.time_limit_s, options.extraction.time_limit_s / kProbeShare);
     const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
     if (limited && round >= 0 && round + 1 < rounds && double(domain) > box_cells * extract.parts) continue;
-    for (int tries = 1; tries <= kAttachTries; ++tries) {
+    // The probe is the margin-0 round's first set; that round then starts at its second.
+    const int first_try = !steps[k].probe && round == 0 && probe ? 2 : 1;
+    const int last_try = steps[k].probe ? 1 : kAttachTries;
+    for (int tries = first_try; tries <= last_try; ++tries) {
       // Each set of parts gets the round's whole share, but none starts once the count's
       // time is spent: eight sets could take the next counts' time too.
-      if (tries > 1 && extract.clock->seconds() - rounds_started >= options.extraction.time_limit_s) break;
+      if (tries > first_try && extract.clock->seconds() - rounds_started >= options.extraction.time_limit_s) break;
       extract.seed = options.grid.seed + uint64_t(tries - 1 + options.sets_before) * 0x9e3779b97f4a7c15ull;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
         // A round the check before the search refused says less than an earlier one whose
         // search ran and found nothing: "need more than 9 boxes" after margin 2 hid that
         // the round without a margin had room and searched (pumpkin at 300 mm).
-        const bool refused = limited && !can_extract[size_t(round - first_round)];
+        const bool refused = limited && !can(round);
         if (!last_error || !refused) last_error = extracted.error();
-        if (!have && round + 1 < rounds && limited) break;  // the next margin
+        if (!have && !last && limited) break;  // the next margin
         if (!have) return *last_error;
         break;  // keep the best set so far: its leftovers say more than "no layout"
       }
@@ -118,8 +142,8 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       // (make_room_for_unattached), then the attachment goes on with what is left.
       for (int pass = 0; pass < 3 && limited && !report.ok() && int64_t(report.unattached.size()) <= kRoomVoxels; ++pass) {
         auto whole_parts = [&](const PartLayout& l) {
-          for (int k = 1; k <= l.part_count; ++k)
-            if (material_pieces(l, r.voxels, PartId(k)) != 1) return false;
+          for (int p = 1; p <= l.part_count; ++p)
+            if (material_pieces(l, r.voxels, PartId(p)) != 1) return false;
           return true;
         };
         const int64_t placed = make_room_for_unattached(parts.layout, report.unattached, r.material, options.build_volume_mm,
@@ -142,6 +166,9 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       ++made;
       if (!have || worse(r.attach, report)) {
         r.boundary_margin_voxels = margin;
+        r.search_round = steps[k].probe ? PipelineResult::SearchRound::FirstSet
+                         : round < 0    ? PipelineResult::SearchRound::Reach
+                                        : PipelineResult::SearchRound::Margin;
         r.build_volume_voxels = volume.value();
         r.parts = std::move(parts);
         r.initial_layout = initial;
@@ -150,6 +177,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       }
       if (r.attach.ok() && r.attach.weak == 0) break;
     }
+    if (have && r.attach.ok() && (!steps[k].probe || r.attach.weak == 0)) break;
   }
   // Every round skipped or without a layout (the last one's error returns above only when
   // it is the round that ran last): no parts to go on with.

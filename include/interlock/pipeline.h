@@ -120,6 +120,10 @@ struct PipelineResult {
   };
   std::vector<CountTried> counts_tried;  ///< the automatic part count's attempts, in order
   int boundary_margin_voxels = 0;  ///< room per axis the internal parts left for boundary voxels
+  /// Which of make_parts' rounds made the parts kept: the one set without a margin tried
+  /// first (kProbeShare), the reach round, or a uniform margin (boundary_margin_voxels).
+  enum class SearchRound { FirstSet, Reach, Margin };
+  SearchRound search_round = SearchRound::Margin;
   VerifyReport verification;  ///< the independent check of the layout the run keeps
   // Geometry (absent with stop_before_csg).
   bool has_geometry = false;
@@ -240,6 +244,9 @@ constexpr double kClosestRetryShare = 5;
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.
 constexpr int kAttachTries = 8;
+/// Where a build volume limits the parts, one set without a margin is tried before the
+/// reach round on this fraction of the time limit (make_parts).
+constexpr double kProbeShare = 16;
 /// At most this many boundary voxels left over are placed by making room in their
 /// neighbouring parts (make_room_for_unattached), each repair moving at most kRoomCells.
 constexpr int64_t kRoomVoxels = 40;

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "interlock/pipeline.h"
+#include "interlock/search_clock.h"
 #include "interlock/verify_interlocking.h"
 #include "model_cases.h"
 #include "support/fixtures.h"
@@ -94,6 +95,77 @@ TEST(AttachModels, DuckFitsABuildVolumeBelowItsSize) {
   const VerifyReport report = verify_interlocking(r.value().parts.layout, v);
   EXPECT_TRUE(report.ok) << (report.failures.empty() ? "" : report.failures[0].message);
   EXPECT_TRUE(r.value().attach.ok());
+}
+
+}  // namespace
+}  // namespace interlock
+
+namespace interlock {
+namespace {
+
+// make_parts' rounds on Table 1's settings (the model scaled to 200 mm, the paper's grid and
+// count, a cube of the paper's length ratio x 200 mm).
+PipelineResult table1_grid(const std::string& file, int resolution, int parts, double volume_mm) {
+  PipelineOptions p;
+  p.input = file;
+  p.load.scale = test::scale_to_longest(file, 200);
+  p.grid.resolution = resolution;
+  p.extraction.parts = parts;
+  p.build_volume_mm = {volume_mm, volume_mm, volume_mm};
+  p.stop_before_extraction = true;
+  auto run = run_pipeline(p);
+  EXPECT_TRUE(run) << run.error().message;
+  return run ? std::move(run).value() : PipelineResult{};
+}
+
+struct RoundRun {
+  Status status;
+  PipelineResult result;
+  double counted_s = 0;
+};
+
+RoundRun make_parts_with_seed(const PipelineResult& grid, int parts, double volume_mm, uint64_t seed) {
+  RoundRun run{Ok{}, grid};
+  PipelineOptions o;
+  o.extraction.parts = parts;
+  o.build_volume_mm = {volume_mm, volume_mm, volume_mm};
+  o.grid.seed = seed;  // the extraction's seed (the grid is already made)
+  SearchClock clock;
+  o.extraction.clock = &clock;
+  run.status = make_parts(run.result, o);
+  run.counted_s = clock.seconds();
+  return run;
+}
+
+// Where the volume is loose, the one set without a margin tried first ends the search when
+// it attaches everything: on this seed Bimba's parts come from it, within its share of the
+// time limit (without it, the reach round found parts after 3.5 s counted).
+TEST(PartRounds, AFirstSetThatAttachesEverythingEndsTheRounds) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const PipelineResult grid = table1_grid(dir + "/models/bimba.obj", 11, 8, 127);
+  const RoundRun run = make_parts_with_seed(grid, 8, 127, 5);
+  ASSERT_TRUE(run.status) << run.status.error().message;
+  EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::FirstSet));
+  EXPECT_TRUE(run.result.attach.ok());
+  EXPECT_EQ(run.result.attach.weak, 0);
+  EXPECT_EQ(run.result.attach_tries, 1);
+  EXPECT_LE(run.counted_s, PipelineOptions{}.extraction.time_limit_s / kProbeShare + 0.05);
+}
+
+// Where it is tight, a first set that leaves voxels unattached does not end the rounds:
+// the Buddha head's first set on this seed leaves voxels over, the reach round after it
+// places every one (on its third set).
+TEST(PartRounds, AFirstSetThatLeavesVoxelsOverIsFollowedByTheReachRound) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const PipelineResult grid = table1_grid(dir + "/models/buddha_head.obj", 16, 20, 116);
+  const RoundRun run = make_parts_with_seed(grid, 20, 116, 1);
+  ASSERT_TRUE(run.status) << run.status.error().message;
+  EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::Reach));
+  EXPECT_TRUE(run.result.attach.ok());
+  EXPECT_EQ(run.result.attach_tries, 4);  // the first set, then three of the reach round
+  EXPECT_GT(run.result.attach.by_owner, 0);  // attached as the reach round planned
 }
 
 }  // namespace

@@ -42,11 +42,7 @@ std::string slurp(const std::string& path) {
 PipelineOptions options_for(const std::string& path, const EndToEndCase& c) {
   PipelineOptions p;
   p.input = path;
-  LoadOptions probe;
-  auto check = check_mesh_file(path, probe);
-  EXPECT_TRUE(check.report.valid) << check.report.verdict;
-  const Vec3 s = check.report.bbox_mm.size();
-  p.load.scale = 200.0 / std::max({s.x, s.y, s.z});
+  p.load.scale = test::scale_to_longest(path, 200);
   p.grid.resolution = c.resolution;
   p.extraction.parts = c.parts;
   p.build_volume_mm = {190, 190, 190};

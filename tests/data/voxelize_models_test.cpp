@@ -59,8 +59,7 @@ TEST(TableRabbit, AFoldingRemeshKeepsTheGridTheSeedChose) {
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
   PipelineOptions o;
   o.input = dir + "/models/rabbit.off";
-  const Vec3 size = check_mesh_file(o.input, LoadOptions{}).report.bbox_mm.size();
-  o.load.scale = 200.0 / std::max({size.x, size.y, size.z});
+  o.load.scale = test::scale_to_longest(o.input, 200);
   o.grid.resolution = 16;
   o.grid.seed = 3;
   o.stop_before_extraction = true;

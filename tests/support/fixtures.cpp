@@ -306,4 +306,9 @@ CommandResult run_interlock(const std::vector<std::string>& args) {
   return r;
 }
 
+double scale_to_longest(const std::string& path, double mm) {
+  const Vec3 s = check_mesh_file(path, LoadOptions{}).report.bbox_mm.size();
+  return mm / std::max({s.x, s.y, s.z});
+}
+
 }  // namespace interlock::test

@@ -102,6 +102,9 @@ inline bool under_sanitizer() {
 /// seed is already covered by the release run; the sanitizer run looks for memory bugs).
 inline int seeds_for_run(int full) { return under_sanitizer() && full > 2 ? 2 : full; }
 
+/// The load scale that makes the mesh file's longest side `mm` long (Table 1's runs: 200).
+double scale_to_longest(const std::string& path, double mm);
+
 /// ../shared/data relative to the source tree, or empty when it is not there.
 std::string shared_data_dir();
 
