@@ -82,14 +82,15 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       can_extract[size_t(round - first_round)] =
           set_round(round) && static_cast<bool>(check_room_for_parts(r.grid.dims, internal, extract));
   const auto can = [&](int round) { return can_extract[size_t(round - first_round)] != 0; };
-  // Before the reach round, one set without a margin on a short budget (kProbeShare of the
-  // time): the reach round's boxes are the tightest, and where the volume is loose it can
-  // spend its whole share finding nothing that margin 0 finds at once (Table 1's Bimba: the
-  // reach round failed its 5 s on 6 of 16 seeds, margin 0 then found parts in 0.1-1.1 s).
-  // Only a set whose every voxel attaches over normal or strong connections ends the
-  // rounds there; any other is kept as a candidate and the rounds go on as without it, so
-  // a tight volume, where margin-0 layouts attach worse (the Duck in a MINI at 300 mm), still
-  // gets the reach round. The margin-0 round later goes on with the next seed.
+  // Before the reach round, sets without a margin on a short budget (kProbeShare of the
+  // time, shared by the sets): the reach round's boxes are the tightest, and where the
+  // volume is loose it can spend its whole share finding nothing that margin 0 finds at
+  // once (Table 1's Bimba: the reach round failed its 5 s on 6 of 16 seeds, margin 0 then
+  // found parts in 0.1-1.1 s). Only a set whose every voxel attaches over normal or strong
+  // connections ends the rounds there; any other is kept as a candidate and the rounds go
+  // on as without them, so a tight volume, where margin-0 layouts attach worse (the Duck in
+  // a MINI at 300 mm), still gets the reach round, with its whole share. The margin-0 round
+  // later goes on with the next seed.
   struct Step {
     int round;
     bool probe;
@@ -97,6 +98,8 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   std::vector<Step> steps;
   const bool probe = limited && first_round < 0 && can(0);
   if (probe) steps.push_back({0, true});
+  int probe_sets = 0;
+  double probe_spent = 0;
   for (int round = first_round; round < rounds; ++round) steps.push_back({round, false});
   std::optional<Error> last_error;
   for (size_t k = 0; k < steps.size(); ++k) {
@@ -109,17 +112,27 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       continue;  // no room with this margin (nor with the later, larger ones)
     }
     attach.owner = round < 0 ? &owners : nullptr;  // attach as the reach round planned
-    const double left = options.extraction.time_limit_s - (extract.clock->seconds() - rounds_started);
+    // The reach round gets the share it would have had without the first sets: in a tight
+    // volume it can need nearly all of it (the Duck's 12 parts in the MINI at 300 mm: found
+    // after 1.19 s of a 1.20 s share), and the last rounds have the least to lose.
+    const double left = options.extraction.time_limit_s - (extract.clock->seconds() - rounds_started) +
+                        (k == 1 && steps[0].probe ? probe_spent : 0.0);
     int64_t shares = 0;
     for (size_t j = k; j < steps.size(); ++j) shares += !steps[j].probe && can(steps[j].round);
     extract.time_limit_s = std::max(left, 0.01 * options.extraction.time_limit_s) / double(std::max<int64_t>(shares, 1));
     if (steps[k].probe) extract.time_limit_s = std::min(extract.time_limit_s, options.extraction.time_limit_s / kProbeShare);
     const double box_cells = double(volume.value()[0]) * volume.value()[1] * volume.value()[2];
     if (limited && round >= 0 && round + 1 < rounds && double(domain) > box_cells * extract.parts) continue;
-    // The probe is the margin-0 round's first set; that round then starts at its second.
-    const int first_try = !steps[k].probe && round == 0 && probe ? 2 : 1;
-    const int last_try = steps[k].probe ? 1 : kAttachTries;
-    for (int tries = first_try; tries <= last_try; ++tries) {
+    // The first sets are the margin-0 round's first seeds; that round goes on after them.
+    const int first_try = !steps[k].probe && round == 0 && probe ? probe_sets + 1 : 1;
+    const double step_started = extract.clock->seconds();
+    const double probe_budget = extract.time_limit_s;
+    for (int tries = first_try; tries <= kAttachTries; ++tries) {
+      if (steps[k].probe) {  // the sets share the first sets' budget
+        const double spent = extract.clock->seconds() - step_started;
+        if (tries > 1 && spent >= probe_budget) break;
+        extract.time_limit_s = probe_budget - spent;
+      }
       // Each set of parts gets the round's whole share, but none starts once the count's
       // time is spent: eight sets could take the next counts' time too.
       if (tries > first_try && extract.clock->seconds() - rounds_started >= options.extraction.time_limit_s) break;
@@ -135,6 +148,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
         if (!have) return *last_error;
         break;  // keep the best set so far: its leftovers say more than "no layout"
       }
+      if (steps[k].probe) ++probe_sets;  // a seed whose search ran out of that budget: the round's first
       ExtractResult parts = std::move(extracted.value());
       const PartLayout initial = parts.layout;
       AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
@@ -177,6 +191,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       }
       if (r.attach.ok() && r.attach.weak == 0) break;
     }
+    if (steps[k].probe) probe_spent = extract.clock->seconds() - step_started;
     if (have && r.attach.ok() && (!steps[k].probe || r.attach.weak == 0)) break;
   }
   // Every round skipped or without a layout (the last one's error returns above only when

@@ -60,7 +60,7 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
           {"verified", r.verification.ok},
           {"build_volume_voxels", r.build_volume_voxels},
           {"boundary_margin_voxels", r.boundary_margin_voxels},
-          {"search_round", r.search_round == PipelineResult::SearchRound::FirstSet ? "first set without a margin"
+          {"search_round", r.search_round == PipelineResult::SearchRound::FirstSet ? "first sets without a margin"
                            : r.search_round == PipelineResult::SearchRound::Reach  ? "reach"
                                                                                     : "margin"},
           {"restarts", r.parts.restarts},

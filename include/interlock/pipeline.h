@@ -120,7 +120,7 @@ struct PipelineResult {
   };
   std::vector<CountTried> counts_tried;  ///< the automatic part count's attempts, in order
   int boundary_margin_voxels = 0;  ///< room per axis the internal parts left for boundary voxels
-  /// Which of make_parts' rounds made the parts kept: the one set without a margin tried
+  /// Which of make_parts' rounds made the parts kept: the sets without a margin tried
   /// first (kProbeShare), the reach round, or a uniform margin (boundary_margin_voxels).
   enum class SearchRound { FirstSet, Reach, Margin };
   SearchRound search_round = SearchRound::Margin;
@@ -244,8 +244,8 @@ constexpr double kClosestRetryShare = 5;
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.
 constexpr int kAttachTries = 8;
-/// Where a build volume limits the parts, one set without a margin is tried before the
-/// reach round on this fraction of the time limit (make_parts).
+/// Where a build volume limits the parts, sets without a margin are tried before the
+/// reach round on this fraction of the time limit, all of them together (make_parts).
 constexpr double kProbeShare = 16;
 /// At most this many boundary voxels left over are placed by making room in their
 /// neighbouring parts (make_room_for_unattached), each repair moving at most kRoomCells.

@@ -153,9 +153,32 @@ TEST(PartRounds, AFirstSetThatAttachesEverythingEndsTheRounds) {
   EXPECT_LE(run.counted_s, PipelineOptions{}.extraction.time_limit_s / kProbeShare + 0.05);
 }
 
-// Where it is tight, a first set that leaves voxels unattached does not end the rounds:
-// the Buddha head's first set on this seed leaves voxels over, the reach round after it
-// places every one (on its third set).
+// The first sets share their budget: on this seed (grid and parts) Bimba's first set
+// leaves boundary voxels over and the second attaches every one (the reach round, before
+// the first sets, found parts only after 2.2 s counted).
+TEST(PartRounds, TheFirstSetsGoOnUntilOneAttachesEverything) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions p;
+  p.input = dir + "/models/bimba.obj";
+  p.load.scale = test::scale_to_longest(p.input, 200);
+  p.grid.resolution = 11;
+  p.grid.seed = 2;
+  p.extraction.parts = 8;
+  p.build_volume_mm = {127, 127, 127};
+  p.stop_before_csg = true;
+  auto run = run_pipeline(p);
+  ASSERT_TRUE(run) << run.error().message;
+  const PipelineResult& r = run.value();
+  EXPECT_EQ(int(r.search_round), int(PipelineResult::SearchRound::FirstSet));
+  EXPECT_EQ(r.attach_tries, 2);
+  EXPECT_TRUE(r.attach.ok());
+  EXPECT_EQ(r.attach.weak, 0);
+  EXPECT_LE(r.search_counted_s, p.extraction.time_limit_s / kProbeShare + 0.05);
+}
+
+// Where it is tight, first sets that leave voxels unattached do not end the rounds: the
+// Buddha head's on this seed leave voxels over, the reach round after them places every one.
 TEST(PartRounds, AFirstSetThatLeavesVoxelsOverIsFollowedByTheReachRound) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
@@ -164,7 +187,7 @@ TEST(PartRounds, AFirstSetThatLeavesVoxelsOverIsFollowedByTheReachRound) {
   ASSERT_TRUE(run.status) << run.status.error().message;
   EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::Reach));
   EXPECT_TRUE(run.result.attach.ok());
-  EXPECT_EQ(run.result.attach_tries, 4);  // the first set, then three of the reach round
+  EXPECT_EQ(run.result.attach_tries, 4);  // the first sets', then the reach round's
   EXPECT_GT(run.result.attach.by_owner, 0);  // attached as the reach round planned
 }
 
