@@ -105,11 +105,12 @@ namespace {
 
 // make_parts' rounds on Table 1's settings (the model scaled to 200 mm, the paper's grid and
 // count, a cube of the paper's length ratio x 200 mm).
-PipelineResult table1_grid(const std::string& file, int resolution, int parts, double volume_mm) {
+PipelineResult table1_grid(const std::string& file, int resolution, int parts, double volume_mm, uint64_t seed = 1) {
   PipelineOptions p;
   p.input = file;
   p.load.scale = test::scale_to_longest(file, 200);
   p.grid.resolution = resolution;
+  p.grid.seed = seed;
   p.extraction.parts = parts;
   p.build_volume_mm = {volume_mm, volume_mm, volume_mm};
   p.stop_before_extraction = true;
@@ -134,12 +135,13 @@ RoundRun make_parts_with_seed(const PipelineResult& grid, int parts, double volu
   o.extraction.clock = &clock;
   run.status = make_parts(run.result, o);
   run.counted_s = clock.seconds();
+  EXPECT_TRUE(!run.status || run.result.verification.ok);  // make_parts' own verifier ran and passed
   return run;
 }
 
-// Where the volume is loose, the one set without a margin tried first ends the search when
-// it attaches everything: on this seed Bimba's parts come from it, within its share of the
-// time limit (without it, the reach round found parts after 3.5 s counted).
+// Where the volume is loose, a first set without a margin ends the search when it attaches
+// everything: on this seed Bimba's parts come from the first one, within the first sets'
+// budget (without them, the reach round found parts after 3.5 s counted).
 TEST(PartRounds, AFirstSetThatAttachesEverythingEndsTheRounds) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
@@ -159,22 +161,14 @@ TEST(PartRounds, AFirstSetThatAttachesEverythingEndsTheRounds) {
 TEST(PartRounds, TheFirstSetsGoOnUntilOneAttachesEverything) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  PipelineOptions p;
-  p.input = dir + "/models/bimba.obj";
-  p.load.scale = test::scale_to_longest(p.input, 200);
-  p.grid.resolution = 11;
-  p.grid.seed = 2;
-  p.extraction.parts = 8;
-  p.build_volume_mm = {127, 127, 127};
-  p.stop_before_csg = true;
-  auto run = run_pipeline(p);
-  ASSERT_TRUE(run) << run.error().message;
-  const PipelineResult& r = run.value();
-  EXPECT_EQ(int(r.search_round), int(PipelineResult::SearchRound::FirstSet));
-  EXPECT_EQ(r.attach_tries, 2);
-  EXPECT_TRUE(r.attach.ok());
-  EXPECT_EQ(r.attach.weak, 0);
-  EXPECT_LE(r.search_counted_s, p.extraction.time_limit_s / kProbeShare + 0.05);
+  const PipelineResult grid = table1_grid(dir + "/models/bimba.obj", 11, 8, 127, 2);
+  const RoundRun run = make_parts_with_seed(grid, 8, 127, 2);
+  ASSERT_TRUE(run.status) << run.status.error().message;
+  EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::FirstSet));
+  EXPECT_EQ(run.result.attach_tries, 2);
+  EXPECT_TRUE(run.result.attach.ok());
+  EXPECT_EQ(run.result.attach.weak, 0);
+  EXPECT_LE(run.counted_s, PipelineOptions{}.extraction.time_limit_s / kProbeShare + 0.05);
 }
 
 // Where it is tight, first sets that leave voxels unattached do not end the rounds: the
