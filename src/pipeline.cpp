@@ -290,8 +290,9 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   std::future<MeshSaliency> saliency_job =
       std::async(std::launch::async, [&r, beside] { return compute_mesh_saliency(r.input_mesh, beside); });
   // CGAL's isotropic remeshing can fold a coarse input at a sharp crease (Table 1's
-  // low-poly rabbit on 4 of 8 seeds): the same grid is then deformed again on split edges,
-  // which cannot fold, before another placement is tried.
+  // low-poly rabbit): where remeshing the folded cells again does not mend it, the same
+  // grid is deformed again on split edges, which cannot fold, before another placement is
+  // tried.
   // (`mesh` is the input, r.input_mesh, or a copy of it.)
   auto deform_on = [&](TriMesh mesh, const VoxelGrid& grid) {
     auto d = deform_fragments(std::move(mesh), grid, options.deform, options.grid.sample);

@@ -288,6 +288,7 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
         {"rounds", d.rounds},
         {"remesh", remesh_method_name(d.remesh)},
         {"faces_remeshed", d.faces_remeshed},
+        {"folds_remeshed", d.folds_remeshed},
         {"faces_after", d.faces_after},
         {"max_displacement_mm", d.max_displacement_mm},
         {"max_displacement_voxels", d.max_displacement_voxels}}},

@@ -13,8 +13,8 @@
 // left or the round budget ends.
 // Postconditions: the mesh is closed, manifold, and free of self-intersections (checked
 // around every moved vertex); the VoxelGrid is the analysis of the deformed mesh.
-// Fails: ErrorCode::GeometryFailure when remeshing fails or the deformation would
-// self-intersect.
+// Fails: ErrorCode::GeometryFailure when remeshing fails, folds the surface where
+// remeshing again does not mend it, or the deformation would self-intersect.
 #pragma once
 
 #include <cstdint>
@@ -44,6 +44,9 @@ struct DeformOptions {
   int max_rounds = 6;           ///< deform + re-sample rounds
   double remesh_edge_samples = 2.0;  ///< target edge length, in sample spacings (h / K)
   int remesh_iterations = 2;
+  /// Where isotropic remeshing folds the surface, the cells the crossing faces meet are
+  /// remeshed again up to this many times before the deformation fails (GeometryFailure).
+  int remesh_mendings = 2;
 };
 
 struct DeformReport {
@@ -52,6 +55,7 @@ struct DeformReport {
   RemeshMethod remesh = RemeshMethod::Isotropic;  ///< the method used
   int64_t faces_remeshed = 0;   ///< input faces replaced by remeshing
   int64_t faces_after = 0;      ///< faces of the deformed mesh
+  int64_t folds_remeshed = 0;   ///< isotropic remeshing folded the surface there; remeshed again
   int64_t fragments_moved = 0;
   int64_t fragments_reverted = 0;  ///< undone: the motion would have folded the surface
   int64_t iterations = 0;       ///< Eq. (1) steps in all

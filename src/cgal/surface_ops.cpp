@@ -204,6 +204,23 @@ bool SurfaceChecker::any_intersection(const std::vector<int32_t>& faces) const {
   return PMP::does_self_intersect(range, impl_->mesh);
 }
 
+std::vector<int32_t> SurfaceChecker::intersecting_faces(const std::vector<int32_t>& faces) const {
+  std::vector<Mesh::Face_index> range;
+  range.reserve(faces.size());
+  for (int32_t f : faces) range.push_back(Mesh::Face_index(static_cast<Mesh::size_type>(f)));
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  PMP::self_intersections(range, impl_->mesh, std::back_inserter(pairs));
+  std::vector<int32_t> out;
+  out.reserve(2 * pairs.size());
+  for (const auto& [a, b] : pairs) {
+    out.push_back(int32_t(a.idx()));
+    out.push_back(int32_t(b.idx()));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 Result<TriMesh> remove_degenerate_faces(const TriMesh& mesh) {
   Mesh m;
   if (!to_surface_mesh(mesh, m)) return make_error(ErrorCode::Internal, "removing degenerate faces needs a manifold mesh");

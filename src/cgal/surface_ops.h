@@ -46,6 +46,8 @@ class SurfaceChecker {
   void set_point(int32_t vertex, Vec3 p);
   /// Whether any two of the listed faces intersect (other than along shared edges/vertices).
   bool any_intersection(const std::vector<int32_t>& faces) const;
+  /// The listed faces that intersect another listed face, sorted and distinct.
+  std::vector<int32_t> intersecting_faces(const std::vector<int32_t>& faces) const;
 
  private:
   struct Impl;

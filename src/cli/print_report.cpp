@@ -63,7 +63,9 @@ void print_voxel_stages(std::ostream& out, const PipelineResult& r) {
   out << "deformed     " << d.fragments_moved << " fragments in " << d.iterations << " steps over " << d.rounds
       << " rounds; max displacement " << fixed(d.max_displacement_mm, 4) << " mm (" << fixed(d.max_displacement_voxels)
       << " voxel); " << d.faces_remeshed << " faces remeshed"
-      << (d.remesh == RemeshMethod::Split ? " (long edges split: isotropic remeshing folded the surface)" : "") << "\n";
+      << (d.remesh == RemeshMethod::Split ? " (long edges split: isotropic remeshing folded the surface)" : "");
+  if (d.folds_remeshed) out << " (remeshed again where it folded: " << d.folds_remeshed << "x)";
+  out << "\n";
   const VoxelCounts& a = r.after_deformation;
   out << "voxels       " << a.total << " voxels: " << a.full << " full, " << a.internal << " internal";
   if (a.bridges) out << " (" << a.bridges << " of them bridges between internal regions)";

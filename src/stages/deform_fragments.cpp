@@ -281,21 +281,26 @@ void mark_around(const GridSpec& spec, int64_t cell, std::vector<uint8_t>& marks
       }
 }
 
+/// The cells (clamped to the grid) that face f's bounding box meets: lo..hi per axis.
+void face_cell_range(const TriMesh& mesh, const GridSpec& spec, size_t f, int lo[3], int hi[3]) {
+  const double h = spec.voxel_size;
+  for (int a = 0; a < 3; ++a) {
+    double mn = INFINITY, mx = -INFINITY;
+    for (int32_t v : mesh.triangles[f]) {
+      mn = std::min(mn, mesh.vertices[size_t(v)][a]);
+      mx = std::max(mx, mesh.vertices[size_t(v)][a]);
+    }
+    lo[a] = std::clamp(int(std::floor((mn - spec.origin[a]) / h)), 0, spec.dims[size_t(a)] - 1);
+    hi[a] = std::clamp(int(std::floor((mx - spec.origin[a]) / h)), 0, spec.dims[size_t(a)] - 1);
+  }
+}
+
 /// Faces whose bounding box meets a marked cell.
 std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& spec, const std::vector<uint8_t>& marks) {
   std::vector<int32_t> out;
-  const double h = spec.voxel_size;
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     int lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      double mn = INFINITY, mx = -INFINITY;
-      for (int32_t v : mesh.triangles[f]) {
-        mn = std::min(mn, mesh.vertices[size_t(v)][a]);
-        mx = std::max(mx, mesh.vertices[size_t(v)][a]);
-      }
-      lo[a] = std::clamp(int(std::floor((mn - spec.origin[a]) / h)), 0, spec.dims[size_t(a)] - 1);
-      hi[a] = std::clamp(int(std::floor((mx - spec.origin[a]) / h)), 0, spec.dims[size_t(a)] - 1);
-    }
+    face_cell_range(mesh, spec, f, lo, hi);
     bool hit = false;
     for (int z = lo[2]; z <= hi[2] && !hit; ++z)
       for (int y = lo[1]; y <= hi[1] && !hit; ++y)
@@ -303,6 +308,68 @@ std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& 
     if (hit) out.push_back(int32_t(f));
   }
   return out;
+}
+
+/// Marks the cells that face f's bounding box meets.
+void mark_face_cells(const TriMesh& mesh, const GridSpec& spec, int32_t f, std::vector<uint8_t>& marks) {
+  int lo[3], hi[3];
+  face_cell_range(mesh, spec, size_t(f), lo, hi);
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int x = lo[0]; x <= hi[0]; ++x) marks[size_t(spec.cell_index(x, y, z))] = 1;
+}
+
+/// CGAL's isotropic remeshing of `faces`, checked before anything moves: its vertices slide
+/// over the surface, and on a coarse input two nearly touching sheets can come to cross (the
+/// 902-face rabbit of Table 1 at 200 mm, grid 16: on 17 of seeds 1-40, a handful of faces).
+/// The faces around `cells` of a patch the remesher refined are checked; the cells the
+/// crossing faces meet are remeshed again (a few dozen faces; once mended all 17), at most
+/// `mendings` times. A fold still there is a GeometryFailure, the caller's cue to split
+/// edges instead, found before the moves, resampling and final check that a folded surface
+/// would only fail at the end.
+/// `checker` is left holding the result; `mended` counts the re-remeshings, and the cells
+/// remeshed again are marked in `mended_cells` (for the final check).
+Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int32_t>& faces, const GridSpec& spec,
+                                     const std::vector<CellIndex>& cells, double target_edge, int iterations,
+                                     int mendings, std::unique_ptr<cgal::SurfaceChecker>& checker,
+                                     int64_t& mended, std::vector<uint8_t>& mended_cells) {
+  auto remeshed = cgal::remesh_isotropic(mesh, faces, target_edge, iterations);
+  if (!remeshed) return remeshed.error();
+  TriMesh out = std::move(remeshed).value();
+  // Only where the remesher refined coarse faces: a patch of at least 4x the faces it was
+  // (round 0 on Table 1's grids, seeds 1-3: the rabbit 20x; the Duck 2x; Bimba, Bunny, Max
+  // Planck and the Buddha head 0.3-0.8x, coarsened; none of those folded on seeds 1-4). Elsewhere a fold is still found by the check at the
+  // end of the deformation, and the check here would cost every deformation 0.01-0.03 s.
+  constexpr int64_t kCoarseRefinement = 4;
+  const int64_t patch = int64_t(out.triangles.size()) - int64_t(mesh.triangles.size()) + int64_t(faces.size());
+  if (patch < kCoarseRefinement * int64_t(faces.size())) {
+    checker.reset();
+    return out;
+  }
+  std::vector<uint8_t> check(size_t(spec.cell_count()), 0);
+  for (CellIndex c : cells) mark_around(spec, c, check);
+  for (int attempt = 0;; ++attempt) {
+    checker = std::make_unique<cgal::SurfaceChecker>(out);
+    const std::vector<int32_t> near = faces_in_marked_cells(out, spec, check);
+    if (!checker->any_intersection(near)) return out;
+    if (attempt >= mendings) break;
+    std::vector<uint8_t> again(size_t(spec.cell_count()), 0);
+    for (int32_t f : checker->intersecting_faces(near)) mark_face_cells(out, spec, f, again);
+    auto mend = cgal::remesh_isotropic(out, faces_in_marked_cells(out, spec, again), target_edge, iterations);
+    if (!mend) return mend.error();
+    out = std::move(mend).value();
+    ++mended;
+    // Only the faces near the mended cells changed. (Not a proof for every face pair; the
+    // check at the end of the deformation is, and a fold missed here still fails there.)
+    std::fill(check.begin(), check.end(), 0);
+    for (size_t c = 0; c < again.size(); ++c)
+      if (again[c]) {
+        mark_around(spec, int64_t(c), check);
+        mended_cells[c] = 1;
+      }
+  }
+  checker.reset();
+  return make_error(ErrorCode::GeometryFailure, "isotropic remeshing folded the surface");
 }
 
 }  // namespace
@@ -333,6 +400,7 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   std::vector<uint8_t> changed_cells(size_t(spec.cell_count()), 0);  // where the surface moved
   std::vector<uint8_t> remeshed_cells(size_t(spec.cell_count()), 0);
   std::vector<uint8_t> remeshed_around(size_t(spec.cell_count()), 0);  // where remeshing changed faces
+  std::vector<uint8_t> mended(size_t(spec.cell_count()), 0);  // remeshed again where it folded
   std::vector<Box3> moved_boxes;  // around every fragment move kept
   // CGAL's copy of the mesh for the self-intersection checks, and the vertex-face incidence:
   // rebuilt only when remeshing changes the connectivity.
@@ -348,22 +416,24 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
         // CGAL's remesher splits what is longer than 4/3 of its target: the same bound.
         if (!detail::split_long_edges(mesh, coarse, 4.0 / 3.0 * target_edge).complete)
           return make_error(ErrorCode::GeometryFailure, "splitting long edges did not finish");
+        checker.reset();
       } else {
-        auto remeshed = cgal::remesh_isotropic(mesh, coarse, target_edge, options.remesh_iterations);
+        auto remeshed = remesh_without_folds(mesh, coarse, spec, pending, target_edge, options.remesh_iterations,
+                                             options.remesh_mendings, checker, rep.folds_remeshed, mended);
         if (!remeshed) return remeshed.error();
         mesh = std::move(remeshed).value();
+        for (size_t c = 0; c < mended.size(); ++c)
+          if (mended[c]) changed_cells[c] = remeshed_around[c] = 1;
       }
       rep.faces_remeshed += int64_t(coarse.size());
       for (CellIndex c : pending) {
         mark_around(spec, c, changed_cells);
         mark_around(spec, c, remeshed_around);
       }
-      checker.reset();
+      incident.reset();
     }
-    if (!checker) {
-      checker = std::make_unique<cgal::SurfaceChecker>(mesh);
-      incident = std::make_unique<VertexFaces>(mesh);
-    }
+    if (!checker) checker = std::make_unique<cgal::SurfaceChecker>(mesh);
+    if (!incident) incident = std::make_unique<VertexFaces>(mesh);
     rep.seconds_remesh += watch.lap();
     auto index = std::make_unique<SpatialIndex>(mesh, spec, 0.5 * h);
     std::vector<int64_t> stamp(mesh.vertices.size(), -1), face_stamp(mesh.triangles.size(), -1);

@@ -52,34 +52,56 @@ const TableModel kTable[] = {{"duck.obj", 11},  {"bimba.obj", 11},  {"max_planck
                              {"bunny.obj", 12}, {"rabbit.off", 16}, {"buddha_head.obj", 16}};
 
 // Table 1's low-poly rabbit (902 faces) at 200 mm, grid of 16, seed 3: CGAL's isotropic
-// remeshing folds its surface at a crease, so the final check fails the deformation. The
-// same grid is deformed again on split edges, and that one is kept: no other placement.
-TEST(TableRabbit, AFoldingRemeshKeepsTheGridTheSeedChose) {
-  const std::string dir = test::shared_data_dir();
-  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+// remeshing folds its surface at a crease. Remeshing the cells of the crossing faces again
+// mends it, and the deformation goes on on the isotropic mesh.
+PipelineOptions rabbit_seed_3(const std::string& dir) {
   PipelineOptions o;
   o.input = dir + "/models/rabbit.off";
   o.load.scale = test::scale_to_longest(o.input, 200);
   o.grid.resolution = 16;
   o.grid.seed = 3;
   o.stop_before_extraction = true;
-  auto r = run_pipeline(o);
-  ASSERT_TRUE(r) << r.error().message;
-  const PipelineResult& p = r.value();
-  ASSERT_EQ(p.deformation.remesh, RemeshMethod::Split)
-      << "isotropic remeshing no longer folds this case (another CGAL?): choose another seed";
+  return o;
+}
+
+void expect_a_sound_deformation(const PipelineResult& p) {
   for (const std::string& w : p.warnings) EXPECT_EQ(w.find("another placement"), std::string::npos) << w;
   EXPECT_GT(p.deformation.fragments_moved, 0);
   EXPECT_EQ(p.after_deformation.tiny, 0);
   EXPECT_EQ(p.after_deformation.disconnected, 0);
   EXPECT_FALSE(cgal::does_self_intersect(p.model));
   EXPECT_NEAR(signed_volume(p.model), p.input.volume_mm3, 0.02 * p.input.volume_mm3);
+}
+
+TEST(TableRabbit, AFoldOfTheRemeshIsRemeshedAgain) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  auto r = run_pipeline(rabbit_seed_3(dir));
+  ASSERT_TRUE(r) << r.error().message;
+  const PipelineResult& p = r.value();
+  EXPECT_EQ(p.deformation.remesh, RemeshMethod::Isotropic);
+  EXPECT_GE(p.deformation.folds_remeshed, 1)
+      << "isotropic remeshing no longer folds this case (another CGAL?): choose another seed";
+  expect_a_sound_deformation(p);
+}
+
+// Without the mending the fold fails the isotropic deformation; the same grid is deformed
+// again on split edges, and that one is kept: no other placement.
+TEST(TableRabbit, AnUnmendedFoldKeepsTheGridTheSeedChose) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions o = rabbit_seed_3(dir);
+  o.deform.remesh_mendings = 0;
+  auto r = run_pipeline(o);
+  ASSERT_TRUE(r) << r.error().message;
+  const PipelineResult& p = r.value();
+  ASSERT_EQ(p.deformation.remesh, RemeshMethod::Split);
+  EXPECT_EQ(p.deformation.folds_remeshed, 0);
+  expect_a_sound_deformation(p);
   // The isotropic remesh on that grid does fail: the case is what it says.
-  DeformOptions iso = o.deform;
-  iso.remesh = RemeshMethod::Isotropic;
   auto grid = choose_grid(p.input_mesh, o.grid);
   ASSERT_TRUE(grid);
-  auto folded = deform_fragments(p.input_mesh, grid.value().grid, iso, o.grid.sample);
+  auto folded = deform_fragments(p.input_mesh, grid.value().grid, o.deform, o.grid.sample);
   ASSERT_FALSE(folded);
   EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
 }
