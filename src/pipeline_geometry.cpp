@@ -46,8 +46,10 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
   if (done) done("clearance");
 
   // 12. CSG: each solid intersected with the model, checked as its STL will hold it.
-  // Crumbs below 1e-5 voxel volumes (a fin of the model clipped at a seam) are dropped.
-  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, 1e-5 * h * h * h));
+  // Crumbs below kCrumbVoxels voxel volumes are dropped (and reported): a bump of the
+  // surface into a part's voxels between the sample points, or a fin clipped at a seam,
+  // that the voxel analysis cannot see and so no layout can plan for.
+  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, kCrumbVoxels * h * h * h));
   if (r.cut.rounding_repairs > 0)
     r.warnings.push_back(std::to_string(r.cut.rounding_repairs) +
                          " float32-rounding folds in the cut faces were repaired locally (CGAL remove_self_intersections)");

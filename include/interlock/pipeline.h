@@ -244,6 +244,14 @@ constexpr double kClosestRetryShare = 5;
 constexpr int kGeometryRetries = 2;
 /// Sets of parts made before the run gives up on attaching the boundary voxels.
 constexpr int kAttachTries = 8;
+
+/// A part's cut may fall apart into one piece and crumbs of at most this many voxel
+/// volumes (dropped, reported): below half a sample cell ((h/8)^3 = 0.002 h^3 at the default
+/// K = 8), where the sampling need not see them. Table 1's rabbit (h = 12.5 mm): crumbs of
+/// 0.41 and 1.17 mm^3 (0.0002-0.0006 h^3, a few dozen faces, about 1 x 1 x 2 and 3.4 x 3.3
+/// x 0.6 mm) failed the parts of seeds 6 and 11 under 1e-5 h^3, and the parts were made
+/// again: seed 6 then found none.
+constexpr double kCrumbVoxels = 1e-3;
 /// Where a build volume limits the parts, sets without a margin are tried before the
 /// reach round on this fraction of the time limit, all of them together (make_parts).
 constexpr double kProbeShare = 16;

@@ -225,5 +225,31 @@ TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
     EXPECT_TRUE(slurp(tmp.file("a/" + n)) == slurp(tmp.file("b/" + n))) << n << " differs";
 }
 
+// Table 1's rabbit (200 mm, grid 16, 16 parts in 89 mm), seed 6: the first parts found cut
+// part 5 into its piece and a crumb of 0.41 mm^3 (0.0002 voxel volumes), a bump of the
+// surface between the sample points. The crumb is dropped and reported; the parts are not
+// made again (under a 1e-5 voxel threshold they were, and the run then found none).
+TEST(EndToEndCrumbs, ACrumbTheSamplingCannotSeeIsDroppedNotAReasonToMakeThePartsAgain) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions p;
+  p.input = dir + "/models/rabbit.off";
+  p.load.scale = test::scale_to_longest(p.input, 200);
+  p.grid.resolution = 16;
+  p.grid.seed = 6;
+  p.extraction.parts = 16;
+  p.build_volume_mm = {89, 89, 89};
+  auto run = run_pipeline(p);
+  ASSERT_TRUE(run) << run.error().message;
+  const PipelineResult& r = run.value();
+  for (const std::string& w : r.warnings) EXPECT_EQ(w.find("made other parts"), std::string::npos) << w;
+  const double voxel = r.grid.voxel_size * r.grid.voxel_size * r.grid.voxel_size;
+  ASSERT_GE(r.cut.slivers, 1);
+  EXPECT_GT(r.cut.sliver_volume_mm3, 1e-5 * voxel) << "no crumb the old threshold kept: another seed";
+  EXPECT_LT(r.cut.sliver_volume_mm3, r.cut.slivers * kCrumbVoxels * voxel);
+  EXPECT_TRUE(r.verification.ok);
+  ASSERT_EQ(int(r.cut.parts.size()), 16);
+}
+
 }  // namespace
 }  // namespace interlock
