@@ -338,8 +338,9 @@ Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int3
   TriMesh out = std::move(remeshed).value();
   // Only where the remesher refined coarse faces: a patch of at least 4x the faces it was
   // (round 0 on Table 1's grids, seeds 1-3: the rabbit 20x; the Duck 2x; Bimba, Bunny, Max
-  // Planck and the Buddha head 0.3-0.8x, coarsened; none of those folded on seeds 1-4). Elsewhere a fold is still found by the check at the
-  // end of the deformation, and the check here would cost every deformation 0.01-0.03 s.
+  // Planck and the Buddha head 0.3-0.8x, coarsened; none of those folded on seeds 1-4).
+  // Elsewhere a fold is still found by the check at the end of the deformation, and the
+  // check here would cost every deformation 0.01-0.03 s.
   constexpr int64_t kCoarseRefinement = 4;
   const int64_t patch = int64_t(out.triangles.size()) - int64_t(mesh.triangles.size()) + int64_t(faces.size());
   if (patch < kCoarseRefinement * int64_t(faces.size())) {
