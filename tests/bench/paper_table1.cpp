@@ -110,11 +110,17 @@ int main(int argc, char** argv) {
     if (nef && seed == 1) {
       auto solids = build_part_solids(r.value().grid, r.value().parts.layout, p.solids);
       Stopwatch watch;
-      auto core = cut_parts(r.value().model, solids.value(), CsgMethod::Epick);
+      // The crumbs the pipeline drops (a cut in one piece and crumbs below this) are dropped
+      // here too, or a layout whose cut left one fails both cuts and prints no ratio.
+      const double h = r.value().grid.voxel_size;
+      const double crumb = kCrumbVoxels * h * h * h;
+      auto core = cut_parts(r.value().model, solids.value(), CsgMethod::Epick, crumb);
       const double t_core = watch.lap();
-      auto exact = cut_parts(r.value().model, solids.value(), CsgMethod::Nef);
+      auto exact = cut_parts(r.value().model, solids.value(), CsgMethod::Nef, crumb);
       const double t_nef = watch.lap();
       if (core && exact) nef_ratio = t_nef / t_core;
+      for (const auto* cut : {&core, &exact})
+        if (!*cut) std::fprintf(stderr, "%s: the Nef comparison's cut failed: %s\n", m.name, cut->error().message.c_str());
     }
   }
   if (search) {
