@@ -49,7 +49,7 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
   // Crumbs below kCrumbVoxels voxel volumes are dropped (and reported): a bump of the
   // surface into a part's voxels between the sample points, or a fin clipped at a seam,
   // that the voxel analysis cannot see and so no layout can plan for.
-  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, kCrumbVoxels * h * h * h));
+  INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, crumb_volume_mm3(h)));
   if (r.cut.rounding_repairs > 0)
     r.warnings.push_back(std::to_string(r.cut.rounding_repairs) +
                          " float32-rounding folds in the cut faces were repaired locally (CGAL remove_self_intersections)");

@@ -252,6 +252,9 @@ constexpr int kAttachTries = 8;
 /// x 0.6 mm) failed the parts of seeds 6 and 11 under 1e-5 h^3, and the parts were made
 /// again: seed 6 then found none.
 constexpr double kCrumbVoxels = 1e-3;
+/// kCrumbVoxels in mm^3 for voxels of `voxel_size` mm: the `sliver_mm3` the pipeline gives
+/// cut_parts (and anything that cuts a layout again, as the Table 1 bench does).
+constexpr double crumb_volume_mm3(double voxel_size) { return kCrumbVoxels * voxel_size * voxel_size * voxel_size; }
 /// Where a build volume limits the parts, sets without a margin are tried before the
 /// reach round on this fraction of the time limit, all of them together (make_parts).
 constexpr double kProbeShare = 16;

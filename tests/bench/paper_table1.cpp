@@ -112,8 +112,7 @@ int main(int argc, char** argv) {
       Stopwatch watch;
       // The crumbs the pipeline drops (a cut in one piece and crumbs below this) are dropped
       // here too, or a layout whose cut left one fails both cuts and prints no ratio.
-      const double h = r.value().grid.voxel_size;
-      const double crumb = kCrumbVoxels * h * h * h;
+      const double crumb = crumb_volume_mm3(r.value().grid.voxel_size);
       auto core = cut_parts(r.value().model, solids.value(), CsgMethod::Epick, crumb);
       const double t_core = watch.lap();
       auto exact = cut_parts(r.value().model, solids.value(), CsgMethod::Nef, crumb);
