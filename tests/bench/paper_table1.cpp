@@ -4,7 +4,8 @@
 // fit, as in the paper), SEEDS seeds; per-stage median wall time, total, peak RSS, our
 // length ratio (longest part side / longest model side), verification, and the paper's
 // time and ratio beside ours. With --nef, the CSG stage is run again with Nef on the same
-// parts and the Nef / corefinement time ratio printed.
+// parts and the Nef / corefinement time ratio printed. "other/csg": per seed, every stage
+// but the CSG over the CSG (issue 8 asks for below 1), the median over the seeds.
 // With --search, only the part search's counted seconds per seed (search_clock.h: the same
 // on every machine), summed over the seeds that found parts: the measure to compare changes
 // to the search by, free of the machine's noise.
@@ -49,8 +50,8 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--header") == 0) {
     std::printf("%-13s %5s %6s", "model", "parts", "bv mm");
     for (const char* s : kStages) std::printf(" %8.8s", s);
-    std::printf(" %7s %6s %7s %7s %6s %8s %7s %6s\n", "total s", "MiB", "ok", "ratio", "paper", "paper s", "speedup",
-                "nef x");
+    std::printf(" %7s %6s %7s %7s %6s %8s %7s %9s %6s\n", "total s", "MiB", "ok", "ratio", "paper", "paper s", "speedup",
+                "other/csg", "nef x");
     return 0;
   }
   const int index = argc > 1 ? std::atoi(argv[1]) : 0;
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   const double limit = 200.0 * paper.length_ratio;
   p.build_volume_mm = {limit, limit, limit};
   std::map<std::string, std::vector<double>> stage;
-  std::vector<double> total, ratio;
+  std::vector<double> total, ratio, other_over_csg;
   int ok = 0;
   double nef_ratio = 0;
   // --search: the part search's counted seconds per seed (search_clock.h), failures too.
@@ -95,12 +96,14 @@ int main(int argc, char** argv) {
     }
     if (!found) continue;
     ++ok;
-    double sum = 0;
+    double sum = 0, csg = 0;
     for (const StageTime& t : r.value().timings) {
       stage[t.stage].push_back(t.seconds);
       sum += t.seconds;
+      if (t.stage == "csg") csg += t.seconds;
     }
     total.push_back(sum);
+    if (csg > 0) other_over_csg.push_back((sum - csg) / csg);
     double longest = 0;
     for (const CutPart& part : r.value().cut.parts) {
       const Vec3 s = part.bbox.size();
@@ -134,6 +137,7 @@ int main(int argc, char** argv) {
   const double t = median(total);
   std::printf(" %7.2f %6lld %4d/%-2d %6.1f%% %5.1f%% %8.0f %6.0fx", t, (long long)(peak_rss_kib() / 1024), ok, seeds,
               100 * median(ratio), 100 * paper.length_ratio, paper.seconds, t > 0 ? paper.seconds / t : 0.0);
+  std::printf(" %9.2f", median(other_over_csg));
   if (nef) std::printf(" %6.1f", nef_ratio);
   std::printf("\n");
   return 0;
