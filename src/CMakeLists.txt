@@ -43,6 +43,7 @@ add_library(interlock_core STATIC
   stages/extractor_grow.cpp
   stages/extractor_pieces.cpp
   stages/balance_parts.cpp
+  stages/move_check.cpp
   stages/assembly_file.cpp
   stages/arrange_plates.cpp
   stages/assembly_steps.cpp

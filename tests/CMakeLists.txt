@@ -29,6 +29,7 @@ add_executable(interlock_unit_tests
   unit/extract_parts_test.cpp
   unit/part_count_test.cpp
   unit/gather_base_test.cpp
+  unit/move_check_test.cpp
   unit/attach_room_test.cpp
   unit/attach_boundary_test.cpp
   unit/refine_seams_test.cpp

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace interlock {
 
@@ -41,6 +43,7 @@ BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, doub
     double key;
   };
   std::vector<Move> moves;
+  MoveCheck local;
   while (stats.trials < max_trials) {
     // Every voxel of an oversized part next to a smaller part, and every voxel next to an
     // undersized part in a larger one; the largest size gap first.
@@ -68,7 +71,8 @@ BalanceStats balance_parts(PartLayout& layout, const VerifyOptions& verify, doub
       if (size[size_t(from)] <= hi && size[size_t(m.to)] >= lo) continue;
       layout.labels[size_t(m.cell)] = m.to;
       ++stats.trials;
-      if (verify_interlocking(layout, verify).ok) {
+      if (!local.breaks(layout, m.cell, from, m.to, size[size_t(from)]) &&
+          verify_interlocking(layout, verify).ok) {
         --size[size_t(from)];
         ++size[size_t(m.to)];
         ++stats.moves;

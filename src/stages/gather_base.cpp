@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "interlock/verify_interlocking.h"
+#include "stages/move_check.h"
 
 namespace interlock::detail {
 
@@ -270,6 +271,8 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
   const std::vector<PartId> before = layout.labels;
   VerifyOptions verify;
   verify.group_size = limits.group_size;
+  MoveCheck local;
+  int64_t base_size = std::count(in_base.begin(), in_base.end(), uint8_t(1));
   for (int pass = 0; pass < 3 && !out.empty(); ++pass) {
     std::vector<CellIndex> left;
     for (CellIndex c : out) {
@@ -284,10 +287,12 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
         if (!fits_build_volume(b, limits.limit, limits.slack)) continue;
         layout.labels[size_t(c)] = to;
         // A verifier call costs about one unit per cell (BM_Verify: 0.125 ms on 2,197 cells
-        // in 10 parts; a unit is 0.1 us).
+        // in 10 parts; a unit is 0.1 us). Counted so when MoveCheck answers first too: the
+        // count, and with it every decision of the search, stays as it was.
         if (limits.clock) limits.clock->add(cells);
-        if (verify_interlocking(layout, verify).ok) {
+        if (!local.breaks(layout, c, base, to, base_size) && verify_interlocking(layout, verify).ok) {
           part_box[size_t(to)] = b;
+          --base_size;
           moved = true;
         } else {
           layout.labels[size_t(c)] = base;
