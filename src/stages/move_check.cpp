@@ -39,6 +39,7 @@ bool MoveCheck::breaks(const PartLayout& layout, CellIndex c, PartId from, PartI
   // ahead of one of its cells along its own direction.
   if (to < n) {
     const int dir = layout.directions[size_t(to - 1)];
+    if (dir < 0 || dir > 5) return true;  // the verifier's "has no removal direction"
     for (CellIndex q = layout.neighbour(c, dir); q >= 0; q = layout.neighbour(q, dir))
       if (layout.labels[size_t(q)] > to) return true;
   }
