@@ -51,13 +51,9 @@ TEST(MoveCheck, HandMadeMovesThatBreakAPartOrARemoval) {
   ASSERT_TRUE(verify_interlocking(corner, v).ok);
   // Its left cell to part 2: part 2 now lies ahead of part 1's other cell along -x.
   EXPECT_EQ(try_move(corner, corner.index(0, 0, 0), 2), std::make_pair(true, false));
-  // A cell given to a part it does not touch.
+  // A cell given to a part it does not touch: part 2 falls in two.
   const PartLayout apart = two_rows({1, 1, 1}, {1, 2, 2}, 3);
-  PartLayout far = apart;
-  far.labels[size_t(far.index(0, 0, 0))] = 2;
-  detail::MoveCheck check;
-  EXPECT_TRUE(check.breaks(far, far.index(0, 0, 0), 1, 2, part_size(apart, 1)));
-  EXPECT_FALSE(verify_interlocking(far, v).ok);
+  EXPECT_EQ(try_move(apart, apart.index(0, 0, 0), 2), std::make_pair(true, false));
 }
 
 // Every move of one voxel to a neighbouring part on extracted layouts (a build volume and
