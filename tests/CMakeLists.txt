@@ -15,6 +15,7 @@ add_executable(interlock_unit_tests
   unit/readers_test.cpp
   unit/topology_test.cpp
   unit/sample_voxels_test.cpp
+  unit/voxel_components_test.cpp
   unit/deform_fragments_test.cpp
   unit/split_long_edges_test.cpp
   unit/classify_voxels_test.cpp

@@ -4,9 +4,76 @@
 
 namespace interlock::detail {
 
+namespace {
+
+/// The whole runs of `m` (one row of points, bit x = point x) that bits of `x` lie in.
+inline uint32_t fill_runs(uint32_t x, uint32_t m) {
+  for (;;) {
+    const uint32_t y = (x | (x << 1) | (x >> 1)) & m;
+    if (y == x) return x;
+    x = y;
+  }
+}
+
+}  // namespace
+
 int label_components(const std::vector<uint8_t>& solid, int n, std::vector<int32_t>& label) {
   label.assign(solid.size(), -1);
-  thread_local std::vector<int32_t> queue;
+  // Each of the n^2 rows (fixed y and z) of the block as a bit mask over x: a component is
+  // flooded a row at a time (whole runs within a row, then into the four neighbouring
+  // rows), sweeping up and down until it stops growing. Components are taken from the
+  // lowest unlabelled point, as a breadth-first search in index order would: the labels
+  // are the same. On Table 1's grids (K = 8) most of voxelization's and of Eq. (1)'s
+  // resampling time was this labelling, one point at a time.
+  if (n < 1 || n > 32) return label_components_by_points(solid, n, label);
+  const int rows = n * n;
+  thread_local std::vector<uint32_t> left, comp;
+  left.assign(size_t(rows), 0);
+  for (int r = 0; r < rows; ++r) {
+    uint32_t m = 0;
+    for (int x = 0; x < n; ++x) m |= uint32_t(solid[size_t(r * n + x)] != 0) << x;
+    left[size_t(r)] = m;
+  }
+  comp.assign(size_t(rows), 0);
+  int count = 0;
+  for (int r0 = 0; r0 < rows; ++r0) {
+    while (left[size_t(r0)]) {
+      // Rows below r0 are labelled already: the component lies in rows r0 and above.
+      const uint32_t seed = left[size_t(r0)] & (~left[size_t(r0)] + 1);
+      comp[size_t(r0)] = fill_runs(seed, left[size_t(r0)]);
+      int top = r0;  // the highest row the component reached
+      auto grow = [&](int r) {
+        const int y = r % n, z = r / n;
+        uint32_t nb = comp[size_t(r)];
+        if (y > 0) nb |= comp[size_t(r - 1)];
+        if (y + 1 < n) nb |= comp[size_t(r + 1)];
+        if (z > 0) nb |= comp[size_t(r - n)];
+        if (z + 1 < n) nb |= comp[size_t(r + n)];
+        nb &= left[size_t(r)];
+        if (nb == comp[size_t(r)]) return false;
+        comp[size_t(r)] = fill_runs(nb, left[size_t(r)]);
+        top = std::max(top, r);
+        return true;
+      };
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (int r = r0; r < rows && r <= top + n; ++r) changed = grow(r) || changed;
+        for (int r = std::min(rows - 1, top + n); r >= r0; --r) changed = grow(r) || changed;
+      }
+      for (int r = r0; r <= top; ++r) {
+        for (uint32_t b = comp[size_t(r)]; b; b &= b - 1) label[size_t(r * n + __builtin_ctz(b))] = count;
+        left[size_t(r)] &= ~comp[size_t(r)];
+        comp[size_t(r)] = 0;
+      }
+      ++count;
+    }
+  }
+  return count;
+}
+
+int label_components_by_points(const std::vector<uint8_t>& solid, int n, std::vector<int32_t>& label) {
+  label.assign(solid.size(), -1);
+  std::vector<int32_t> queue;
   int count = 0;
   for (size_t start = 0; start < solid.size(); ++start) {
     if (!solid[start] || label[start] >= 0) continue;

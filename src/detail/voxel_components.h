@@ -11,7 +11,12 @@ namespace interlock::detail {
 
 /// Labels the solid points of an n^3 block (x fastest; n = K+1) by 6-connected component:
 /// label[p] = -1 for non-solid points, else 0..count-1 in order of first point. Returns count.
+/// Row by row as bit masks (n <= 32; else point by point).
 int label_components(const std::vector<uint8_t>& solid, int n, std::vector<int32_t>& label);
+
+/// The same labels, a breadth-first search point by point: the reference the row-wise
+/// labelling is tested against, and its fallback for n > 32.
+int label_components_by_points(const std::vector<uint8_t>& solid, int n, std::vector<int32_t>& label);
 
 /// The face-connected component of every `mask` cell over a grid: 0, 1, ... in order of
 /// each component's first cell; -1 outside the mask.
