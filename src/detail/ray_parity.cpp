@@ -128,21 +128,40 @@ std::vector<SampleState> sample_lattice_block(const TriMesh& mesh, const std::ve
 
   std::vector<SampleState> out(size_t(ni * nj * nk), SampleState::Outside);
   const double oz = spec.origin.z;
-  size_t next = 0;
+  // Lattice point k of a column lies at z(k); the crossings at or below it give its
+  // winding. Between two crossings the state stays the same: each crossing's first point
+  // (the lowest k with crossing z <= z(k), found from a division and settled by the same
+  // comparison) ends a run, so only the points where crossings land are compared.
+  const int64_t plane = nj * ni;
+  auto z_of = [&](int64_t k) { return oz + double(block.k[0] + k) * s; };
+  auto first_point_above = [&](double cz, int64_t from) {  // lowest k >= from with cz <= z(k), or nk
+    const double guess = std::ceil((cz - oz) / s) - double(block.k[0]);
+    int64_t k = guess > double(nk) ? nk : std::max<int64_t>(from, int64_t(std::max(guess, 0.0)));
+    while (k > from && cz <= z_of(k - 1)) --k;
+    while (k < nk && cz > z_of(k)) ++k;
+    return k;
+  };
+  size_t c = 0;
   for (int64_t col = 0; col < ni * nj; ++col) {
-    while (next < crossings.size() && crossings[next].column < col) ++next;
-    size_t c = next;
+    while (c < crossings.size() && crossings[c].column < col) ++c;
     int winding = 0;
-    for (int64_t k = 0; k < nk; ++k) {
-      const double z = oz + double(block.k[0] + k) * s;
+    int64_t k = 0;
+    while (k < nk) {
+      const bool more = c < crossings.size() && crossings[c].column == col;
+      const int64_t until = more ? first_point_above(crossings[c].z, k) : nk;
+      if (winding > 0)
+        for (int64_t q = k; q < until; ++q) out[size_t(q * plane + col)] = SampleState::Inside;
+      k = until;
+      if (k >= nk) break;
+      const double z = z_of(k);
       bool on = false;
       while (c < crossings.size() && crossings[c].column == col && crossings[c].z <= z) {
         winding += crossings[c].weight;
         on = on || (crossings[c].horizontal && crossings[c].z == z);
         ++c;
       }
-      const size_t idx = size_t((k * nj * ni) + col);
-      out[idx] = on ? SampleState::OnSurface : (winding > 0 ? SampleState::Inside : SampleState::Outside);
+      out[size_t(k * plane + col)] = on ? SampleState::OnSurface : (winding > 0 ? SampleState::Inside : SampleState::Outside);
+      ++k;
     }
   }
   for (const OnInterval& iv : on_intervals) {
