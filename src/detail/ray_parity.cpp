@@ -56,7 +56,27 @@ std::vector<SampleState> sample_lattice_block(const TriMesh& mesh, const std::ve
   std::vector<Crossing> crossings;
   std::vector<OnInterval> on_intervals;
 
+  // A point's state counts the crossings at or below it: a face wholly above the block's
+  // top point (by a margin over the rounding of its interpolated z) cannot change any of
+  // the block's points. Nor, on a closed surface, does one wholly below it: along every
+  // column the crossings' weights sum to 0, so those below sum to minus the others, and
+  // each column starts from that. Eq. (1)'s resampling of one voxel lists the faces of its
+  // whole column: the side with more of them is left out.
+  const double top = spec.origin.z + double(block.k[1]) * s, bottom = spec.origin.z + double(block.k[0]) * s;
+  const double above = top + 1e-9 * (std::abs(top) + s), below = bottom - 1e-9 * (std::abs(bottom) + s);
+  auto side = [&](int32_t f) {  // +1 wholly above the block, -1 wholly below, else 0
+    const auto& t = mesh.triangles[size_t(f)];
+    const double za = mesh.vertices[size_t(t[0])].z, zb = mesh.vertices[size_t(t[1])].z, zc = mesh.vertices[size_t(t[2])].z;
+    return za > above && zb > above && zc > above ? 1 : za < below && zb < below && zc < below ? -1 : 0;
+  };
+  int skip = 1;  // the side left out
+  if (triangles) {
+    int64_t balance = 0;
+    for (int32_t f : *triangles) balance += side(f);
+    if (balance < 0) skip = -1;
+  }
   auto visit = [&](int32_t f) {
+    if (side(f) == skip) return;
     const auto& t = mesh.triangles[size_t(f)];
     const Vec3 &A = mesh.vertices[size_t(t[0])], &B = mesh.vertices[size_t(t[1])], &C = mesh.vertices[size_t(t[2])];
     P2 a = fixed(A), b = fixed(B), c = fixed(C);
@@ -145,6 +165,8 @@ std::vector<SampleState> sample_lattice_block(const TriMesh& mesh, const std::ve
   for (int64_t col = 0; col < ni * nj; ++col) {
     while (c < crossings.size() && crossings[c].column < col) ++c;
     int winding = 0;
+    if (skip < 0)
+      for (size_t q = c; q < crossings.size() && crossings[q].column == col; ++q) winding -= crossings[q].weight;
     int64_t k = 0;
     while (k < nk) {
       const bool more = c < crossings.size() && crossings[c].column == col;

@@ -1,12 +1,14 @@
 // K-subdivided ray parity and local shape analysis on constructed solids with exact answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
 #include <random>
 
 #include "interlock/load_mesh.h"
+#include "detail/ray_parity.h"
 #include "interlock/sample_voxels.h"
 #include "support/fixtures.h"
 
@@ -223,6 +225,57 @@ TEST(SampleVoxels, TinyAndDisconnectedVoxels) {
   EXPECT_FALSE(t.cells[1].tiny);
   EXPECT_GT(below.contact[kPosZ], 0.0f);
   EXPECT_FLOAT_EQ(below.contact[kPosZ], t.cells[1].contact[kNegZ]) << "a shared face has one contact";
+}
+
+}  // namespace
+}  // namespace interlock
+
+namespace interlock {
+namespace {
+
+// A block sampled alone (the faces wholly above or wholly below it left out, whichever are
+// more, as in Eq. (1)'s resampling) holds exactly the states of the same points in the
+// whole lattice: the sphere and the torus, blocks one voxel wide at every height of a few
+// columns, and wider blocks; both sides are left out at some height.
+TEST(SampleVoxels, ABlockAloneMatchesTheWholeLattice) {
+  TriMesh sphere = solid(test::make_sphere(10, 96, 48));
+  TriMesh torus = solid(test::make_torus(10, 4, 96, 48));
+  int blocks = 0, mixed = 0;
+  for (const TriMesh* mesh : {&sphere, &torus}) {
+    const double h = 2.3;
+    const GridSpec spec = spec_at({-14.3, -14.1, -10.7}, h, 13, 13, 10);
+    const SampleLattice whole = sample_lattice(*mesh, spec);
+    std::vector<int32_t> faces(mesh->triangles.size());  // a list: the block may leave a side out
+    for (size_t f = 0; f < faces.size(); ++f) faces[f] = int32_t(f);
+    const int k = spec.subsamples_per_axis;
+    for (int x = 2; x < 13; x += 3)
+      for (int y = 1; y < 13; y += 4)
+        for (int z0 = 0; z0 < 10; ++z0)
+          for (int depth : {1, 3}) {
+            const int z1 = std::min(10, z0 + depth);
+            detail::LatticeBlock block;
+            block.i = {int64_t(x) * k, int64_t(x + 1) * k};
+            block.j = {int64_t(y) * k, int64_t(y + 1) * k};
+            block.k = {int64_t(z0) * k, int64_t(z1) * k};
+            const std::vector<SampleState> part = detail::sample_lattice_block(*mesh, &faces, spec, block);
+            const int64_t ni = k + 1, nj = k + 1, nk = block.k[1] - block.k[0] + 1;
+            ASSERT_EQ(int64_t(part.size()), ni * nj * nk);
+            bool in = false, out = false;
+            for (int64_t c = 0; c < nk; ++c)
+              for (int64_t b = 0; b < nj; ++b)
+                for (int64_t a = 0; a < ni; ++a) {
+                  const SampleState s = part[size_t((c * nj + b) * ni + a)];
+                  ASSERT_EQ(s, whole.states[size_t(whole.index(block.i[0] + a, block.j[0] + b, block.k[0] + c))])
+                      << "block " << x << " " << y << " " << z0 << "+" << depth;
+                  in = in || s != SampleState::Outside;
+                  out = out || s == SampleState::Outside;
+                }
+            ++blocks;
+            mixed += in && out;
+          }
+  }
+  EXPECT_EQ(blocks, 2 * 4 * 3 * 10 * 2);
+  EXPECT_GT(mixed, 40);  // blocks the surface crosses, not only empty or full ones
 }
 
 }  // namespace
