@@ -28,8 +28,10 @@ struct LatticeBlock {
 
 /// Classifies the points of `block` (x fastest within the block). `triangles` lists the
 /// faces to use; nullptr means all. The caller guarantees that every face whose xy
-/// projection touches the block's columns is listed. Precondition: every vertex lies inside
-/// the grid's xy extent extended by one voxel.
+/// projection touches the block's columns is listed; of a list, the faces wholly above or
+/// wholly below the block, whichever are more, are left out, which relies on the surface
+/// being closed (every column's crossing weights summing to 0) as the parity itself does.
+/// Precondition: every vertex lies inside the grid's xy extent extended by one voxel.
 std::vector<SampleState> sample_lattice_block(const TriMesh& mesh, const std::vector<int32_t>* triangles,
                                               const GridSpec& spec, const LatticeBlock& block);
 
