@@ -76,7 +76,7 @@ std::vector<SampleState> sample_lattice_block(const TriMesh& mesh, const std::ve
     if (balance < 0) skip = -1;
   }
   auto visit = [&](int32_t f) {
-    if (side(f) == skip) return;
+    if (triangles && side(f) == skip) return;  // the whole lattice has no side to leave out
     const auto& t = mesh.triangles[size_t(f)];
     const Vec3 &A = mesh.vertices[size_t(t[0])], &B = mesh.vertices[size_t(t[1])], &C = mesh.vertices[size_t(t[2])];
     P2 a = fixed(A), b = fixed(B), c = fixed(C);

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <random>
 
-#include "interlock/load_mesh.h"
 #include "detail/ray_parity.h"
+#include "interlock/load_mesh.h"
 #include "interlock/sample_voxels.h"
 #include "support/fixtures.h"
 
@@ -226,12 +226,6 @@ TEST(SampleVoxels, TinyAndDisconnectedVoxels) {
   EXPECT_GT(below.contact[kPosZ], 0.0f);
   EXPECT_FLOAT_EQ(below.contact[kPosZ], t.cells[1].contact[kNegZ]) << "a shared face has one contact";
 }
-
-}  // namespace
-}  // namespace interlock
-
-namespace interlock {
-namespace {
 
 // A block sampled alone (the faces wholly above or wholly below it left out, whichever are
 // more, as in Eq. (1)'s resampling) holds exactly the states of the same points in the

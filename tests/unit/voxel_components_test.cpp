@@ -38,8 +38,9 @@ TEST(LabelComponents, SameLabelsAsThePointSearchOnRandomBlocks) {
 }
 
 TEST(LabelComponents, ASerpentineNeedsManySweepsAndStaysOnePiece) {
-  // A path that runs up and down through z and back along y: every turn makes the
-  // row-wise flood sweep again. Walls between the lanes keep it one 6-connected path.
+  // Lanes along z at every other y, each joined to the next at alternate ends: one
+  // 6-connected path that turns back at every lane, so the row-wise flood must sweep
+  // down as well as up (the empty rows between the lanes keep the lanes apart otherwise).
   const int n = 17;
   std::vector<uint8_t> solid(size_t(n) * n * n, 0);
   auto at = [&](int x, int y, int z) -> uint8_t& { return solid[size_t((z * n + y) * n + x)]; };
