@@ -9,8 +9,13 @@
 // With --search, only the part search's counted seconds per seed (search_clock.h: the same
 // on every machine), summed over the seeds that found parts: the measure to compare changes
 // to the search by, free of the machine's noise.
-//   interlock_paper_table1 INDEX [SEEDS] [--nef | --search]  (INDEX 0..5; --header for the header)
+// With --volume R, the cube's side is R x 200 mm instead of the paper's length ratio (the
+// row's name says so): a looser volume trades length ratio for search time, which issue 8
+// allows on two of the six models.
+//   interlock_paper_table1 INDEX [SEEDS] [--nef | --search] [--volume R]
+//   (INDEX 0..5; --header for the header)
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -56,8 +61,13 @@ int main(int argc, char** argv) {
   }
   const int index = argc > 1 ? std::atoi(argv[1]) : 0;
   const int seeds = argc > 2 ? std::atoi(argv[2]) : 3;
-  const bool nef = argc > 3 && std::strcmp(argv[3], "--nef") == 0;
-  const bool search = argc > 3 && std::strcmp(argv[3], "--search") == 0;
+  bool nef = false, search = false;
+  double volume_ratio = 0;  // 0: the paper's length ratio
+  for (int i = 3; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--nef") == 0) nef = true;
+    if (std::strcmp(argv[i], "--search") == 0) search = true;
+    if (std::strcmp(argv[i], "--volume") == 0 && i + 1 < argc) volume_ratio = std::atof(argv[++i]);
+  }
   const std::string dir = bench::models_dir();
   if (dir.empty() || index < 0 || index > 5) {
     std::printf("../shared/data/models is absent or the index is not 0..5\n");
@@ -71,7 +81,9 @@ int main(int argc, char** argv) {
   p.load.scale = 200.0 / std::max({size.x, size.y, size.z});
   p.grid.resolution = m.resolution;
   p.extraction.parts = paper.parts;
-  const double limit = 200.0 * paper.length_ratio;
+  const double limit = 200.0 * (volume_ratio > 0 ? volume_ratio : paper.length_ratio);
+  std::string name = m.name;
+  if (volume_ratio > 0) name += " @" + std::to_string(int(std::lround(100 * volume_ratio))) + "%";
   p.build_volume_mm = {limit, limit, limit};
   std::map<std::string, std::vector<double>> stage;
   std::vector<double> total, ratio, other_over_csg;
@@ -128,11 +140,11 @@ int main(int argc, char** argv) {
   if (search) {
     double sum = 0;
     for (double c : counted) sum += c;
-    std::printf("%-13s %d/%d found, counted search s summed %.1f, median %.2f; per seed (! none found):%s\n", m.name,
+    std::printf("%-13s %d/%d found, counted search s summed %.1f, median %.2f; per seed (! none found):%s\n", name.c_str(),
                 int(counted.size()), seeds, sum, median(counted), per_seed.c_str());
     return 0;
   }
-  std::printf("%-13s %5d %6.0f", m.name, paper.parts, limit);
+  std::printf("%-13s %5d %6.0f", name.c_str(), paper.parts, limit);
   for (const char* s : kStages) std::printf(" %8.3f", median(stage[s]));
   const double t = median(total);
   std::printf(" %7.2f %6lld %4d/%-2d %6.1f%% %5.1f%% %8.0f %6.0fx", t, (long long)(peak_rss_kib() / 1024), ok, seeds,
