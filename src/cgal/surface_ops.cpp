@@ -3,6 +3,7 @@
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -272,12 +273,27 @@ Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>
 }
 
 double max_distance_to_surface(const TriMesh& reference, const std::vector<Vec3>& points) {
-  Mesh m;
-  if (!to_surface_mesh(reference, m) || points.empty()) return 0;
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  if (reference.triangles.empty() || points.empty()) return 0;
+  // The tree over the triangles themselves: no halfedge structure to build for a distance
+  // (converting the 62,680-face Buddha head cost 0.04 s, a third of the queries' time).
+  std::vector<Kernel::Triangle_3> triangles;
+  triangles.reserve(reference.triangles.size());
+  auto point = [&](int32_t v) {
+    const Vec3& p = reference.vertices[static_cast<size_t>(v)];
+    return Point(p.x, p.y, p.z);
+  };
+  for (const auto& t : reference.triangles) triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
+  using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Kernel::Triangle_3>::const_iterator>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  Tree tree(faces(m).first, faces(m).second, m);
-  tree.accelerate_distance_queries();
+  Tree tree(triangles.cbegin(), triangles.cend());
+  // The queries start from the nearest of a few points on the surface (a corner of every
+  // 32nd triangle) rather than from one per triangle: the answers are the same closest
+  // points, and the search tree of hints costs 0.3 ms instead of 33 (the Buddha head,
+  // 4,328 queries, 0.010 -> 0.014 s for them). A hint must lie on the surface: the search
+  // takes it as the closest point until it finds a closer one.
+  std::vector<Point> hints;
+  for (size_t f = 0; f < triangles.size(); f += 32) hints.push_back(triangles[f].vertex(0));
+  tree.accelerate_distance_queries(hints.begin(), hints.end());
   double worst = 0;
   for (const Vec3& p : points) worst = std::max(worst, tree.squared_distance(Point(p.x, p.y, p.z)));
   return std::sqrt(worst);

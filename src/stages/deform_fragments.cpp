@@ -407,6 +407,7 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   // rebuilt only when remeshing changes the connectivity.
   std::unique_ptr<cgal::SurfaceChecker> checker;
   std::unique_ptr<VertexFaces> incident;
+  std::vector<std::array<double, 3>> on_input;  // positions on the input surface, sorted
   for (int round = 0; round < options.max_rounds && !pending.empty(); ++round) {
     rep.rounds = round + 1;
     // Fine, regular triangles around the voxels to fix, so Eq. (1) moves only local surface.
@@ -419,10 +420,20 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
           return make_error(ErrorCode::GeometryFailure, "splitting long edges did not finish");
         checker.reset();
       } else {
+        const int64_t folds_before = rep.folds_remeshed;
         auto remeshed = remesh_without_folds(mesh, coarse, spec, pending, target_edge, options.remesh_iterations,
                                              options.remesh_mendings, checker, rep.folds_remeshed, mended);
         if (!remeshed) return remeshed.error();
         mesh = std::move(remeshed).value();
+        // The first remeshing of the input projects every vertex it places onto the input's
+        // triangles (CGAL's do_project; mended patches project onto the remeshed surface
+        // instead, so not then): a vertex still at one of these positions at the end lies
+        // on the input surface, up to rounding (below 1e-13 mm on Table 1's models).
+        if (round == 0 && rep.folds_remeshed == folds_before) {
+          on_input.reserve(mesh.vertices.size());
+          for (const Vec3& p : mesh.vertices) on_input.push_back({p.x, p.y, p.z});
+          std::sort(on_input.begin(), on_input.end());
+        }
         for (size_t c = 0; c < mended.size(); ++c)
           if (mended[c]) changed_cells[c] = remeshed_around[c] = 1;
       }
@@ -545,15 +556,19 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   input_points.reserve(input.vertices.size());
   for (const Vec3& p : input.vertices) input_points.push_back({p.x, p.y, p.z});
   std::sort(input_points.begin(), input_points.end());
+  // Of the others, those still where the first remeshing projected them (on_input) are
+  // measured only when no other point is farther than rounding from the input: they
+  // cannot be the farthest then (the Buddha head's 9,462 points, 5,134 of them so).
   std::vector<uint8_t> seen(mesh.vertices.size(), 0);
-  std::vector<Vec3> changed_points;
+  std::vector<Vec3> changed_points, projected_points;
   for (int32_t f : near_changes)
     for (int32_t v : mesh.triangles[size_t(f)])
       if (!seen[size_t(v)]) {
         seen[size_t(v)] = 1;
         const Vec3& p = mesh.vertices[size_t(v)];
-        if (!std::binary_search(input_points.begin(), input_points.end(), std::array<double, 3>{p.x, p.y, p.z}))
-          changed_points.push_back(p);
+        const std::array<double, 3> key{p.x, p.y, p.z};
+        if (std::binary_search(input_points.begin(), input_points.end(), key)) continue;
+        (std::binary_search(on_input.begin(), on_input.end(), key) ? projected_points : changed_points).push_back(p);
       }
   // Each move kept was checked against the faces its box meets, so only the remeshed
   // surface is new here; the faces meeting a move's box are checked again with it.
@@ -570,7 +585,11 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   }
   // The two checks are independent and read-only: run them side by side.
   bool folded = false;
-  std::thread distance([&] { rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points); });
+  std::thread distance([&] {
+    rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points);
+    if (rep.max_displacement_mm < 1e-9 * h)
+      rep.max_displacement_mm = std::max(rep.max_displacement_mm, cgal::max_distance_to_surface(input, projected_points));
+  });
   try {
     folded = !to_check.empty() && checker->any_intersection(to_check);
   } catch (...) {

@@ -39,6 +39,9 @@ TEST_P(TableModels, DeformationLeavesNoTinyOrDisconnectedVoxel) {
   EXPECT_EQ(p.after_deformation.tiny, 0);
   EXPECT_EQ(p.after_deformation.disconnected, 0);
   EXPECT_LT(p.deformation.max_displacement_voxels, 0.5);
+  // The reported displacement is the farthest of every vertex, though the deformation
+  // measures only the moved ones and those off the first remeshing's projections.
+  EXPECT_EQ(p.deformation.max_displacement_mm, cgal::max_distance_to_surface(p.input_mesh, p.model.vertices));
   EXPECT_GT(p.after_deformation.full, 0);
   EXPECT_GT(p.after_deformation.internal, p.after_deformation.full);
   EXPECT_EQ(p.after_deformation.internal + p.after_deformation.boundary, p.after_deformation.total);

@@ -44,6 +44,9 @@ TEST(DeformFragments, PushesATinyCapOutOfItsVoxel) {
   EXPECT_GE(d.report.fragments_moved, 1);
   EXPECT_GT(d.report.max_displacement_mm, 0.01);  // the pole had to sink past the 0.015 cap
   EXPECT_LT(d.report.max_displacement_voxels, 0.2);
+  // Measured on the moved vertices and those off the first remeshing's projections only:
+  // the same as the farthest of all.
+  EXPECT_EQ(d.report.max_displacement_mm, cgal::max_distance_to_surface(ball, d.mesh.vertices));
   // Every tiny voxel around the ball costs a little volume (and remeshing to h/4 chords).
   EXPECT_NEAR(signed_volume(d.mesh), volume_before, 0.03 * volume_before);
   expect_valid_solid(d.mesh);
