@@ -55,20 +55,42 @@ Topology analyze_topology(const TriMesh& mesh) {
   Topology topo;
   const size_t nf = mesh.triangles.size();
   const size_t nv = mesh.vertices.size();
-  std::vector<HalfEdge> halfedges;
-  halfedges.reserve(3 * nf);
+  // The halfedges in HalfEdge's order: counted into buckets by their lower vertex (faces
+  // and corners ascending within each, as they are generated), then each bucket, a
+  // vertex's few edges, ordered by the upper vertex keeping that order. The same array as
+  // std::sort's, at a fraction of its cost (a 62,680-face mesh: 188,040 halfedges).
+  std::vector<int64_t> bucket(nv + 1, 0);
   for (size_t f = 0; f < nf; ++f) {
     const auto& t = mesh.triangles[f];
     if (is_degenerate_triangle(mesh, static_cast<int64_t>(f))) {
       ++topo.degenerate_faces;
     }
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // no proper edges
-    for (int c = 0; c < 3; ++c) {
-      const int32_t a = t[static_cast<size_t>(c)], b = t[static_cast<size_t>((c + 1) % 3)];
-      halfedges.push_back({std::min(a, b), std::max(a, b), a, static_cast<int32_t>(f), c});
+    for (int c = 0; c < 3; ++c)
+      ++bucket[static_cast<size_t>(std::min(t[static_cast<size_t>(c)], t[static_cast<size_t>((c + 1) % 3)])) + 1];
+  }
+  for (size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+  std::vector<HalfEdge> halfedges(static_cast<size_t>(bucket[nv]));
+  {
+    std::vector<int64_t> fill(bucket.begin(), bucket.end() - 1);
+    for (size_t f = 0; f < nf; ++f) {
+      const auto& t = mesh.triangles[f];
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int32_t a = t[static_cast<size_t>(c)], b = t[static_cast<size_t>((c + 1) % 3)];
+        const int32_t lo = std::min(a, b);
+        halfedges[static_cast<size_t>(fill[static_cast<size_t>(lo)]++)] = {lo, std::max(a, b), a, static_cast<int32_t>(f), c};
+      }
     }
   }
-  std::sort(halfedges.begin(), halfedges.end());
+  for (size_t v = 0; v < nv; ++v)  // insertion sort: stable, and no buffer for a few elements
+    for (int64_t i = bucket[v] + 1; i < bucket[v + 1]; ++i) {
+      const HalfEdge h = halfedges[static_cast<size_t>(i)];
+      int64_t j = i;
+      for (; j > bucket[v] && halfedges[static_cast<size_t>(j - 1)].hi > h.hi; --j)
+        halfedges[static_cast<size_t>(j)] = halfedges[static_cast<size_t>(j - 1)];
+      halfedges[static_cast<size_t>(j)] = h;
+    }
 
   // Corners (face, corner) of the same vertex are one fan when joined by a manifold edge.
   UnionFind corners(3 * nf);
