@@ -1,7 +1,6 @@
 // surface_ops.cpp — self-intersections, repair, remeshing, point location (CGAL 5.5).
 #include "cgal/surface_ops.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_tree.h>
