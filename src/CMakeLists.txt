@@ -53,6 +53,7 @@ add_library(interlock_core STATIC
   stages/attach_room.cpp
   stages/refine_seams.cpp
   stages/deform_fragments.cpp
+  stages/deform_remesh.cpp
   stages/sample_voxels.cpp
   stages/material_boxes.cpp
   stages/choose_grid.cpp
