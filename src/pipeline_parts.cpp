@@ -11,6 +11,24 @@
 
 namespace interlock {
 
+namespace {
+
+/// Folds a later attachment pass into the set's report: its leftovers replace the earlier ones.
+void add_attach_report(AttachReport& into, const AttachReport& more) {
+  into.attached += more.attached;
+  into.weak += more.weak;
+  into.forced += more.forced;
+  into.by_owner += more.by_owner;
+  into.passes += more.passes;
+  into.rejected.weak_connection += more.rejected.weak_connection;
+  into.rejected.build_volume += more.rejected.build_volume;
+  into.rejected.blocks_earlier += more.rejected.blocks_earlier;
+  into.rejected.blocked_ahead += more.rejected.blocked_ahead;
+  into.unattached = more.unattached;
+}
+
+}  // namespace
+
 Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done) {
   // 7. Interlocking parts from the internal voxels (paper section 5, step 1; Song 2012),
   //    each within the printer's volume less a margin for the boundary voxels added later;
@@ -151,9 +169,15 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       if (steps[k].probe) ++probe_sets;  // a seed whose search ran out of that budget: the round's first
       ExtractResult parts = std::move(extracted.value());
       const PartLayout initial = parts.layout;
-      AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
-      // A few voxels left for the build volume: their neighbouring parts make room
-      // (make_room_for_unattached), then the attachment goes on with what is left.
+      // Normal and strong connections first; where the build volume leaves voxels over, their
+      // neighbouring parts make room (make_room_for_unattached) and the attachment goes on.
+      // Weak connections only after that: a voxel that could hang on by a weak face was
+      // otherwise never given the room a normal connection needed (Table 1's Rabbit, seed
+      // 2: its third set had 3 weak voxels, all placed normally this way, where the reach
+      // round took 2.1 counted s more).
+      AttachOptions normal = attach;
+      normal.weak_fallback = false;
+      AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, normal);
       for (int pass = 0; pass < 3 && limited && !report.ok() && int64_t(report.unattached.size()) <= kRoomVoxels; ++pass) {
         auto whole_parts = [&](const PartLayout& l) {
           for (int p = 1; p <= l.part_count; ++p)
@@ -165,18 +189,10 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
         if (placed == 0) break;
         report.attached += placed;
         report.room_made += placed;
-        const AttachReport more = attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach);
-        report.attached += more.attached;
-        report.weak += more.weak;
-        report.forced += more.forced;
-        report.by_owner += more.by_owner;
-        report.passes += more.passes;
-        report.rejected.weak_connection += more.rejected.weak_connection;
-        report.rejected.build_volume += more.rejected.build_volume;
-        report.rejected.blocks_earlier += more.rejected.blocks_earlier;
-        report.rejected.blocked_ahead += more.rejected.blocked_ahead;
-        report.unattached = more.unattached;
+        add_attach_report(report, attach_boundary_voxels(parts.layout, r.voxels, r.classes, normal));
       }
+      if (!report.ok() && attach.weak_fallback)
+        add_attach_report(report, attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach));
       ++made;
       if (!have || worse(r.attach, report)) {
         r.boundary_margin_voxels = margin;

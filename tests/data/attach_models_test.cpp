@@ -171,6 +171,23 @@ TEST(PartRounds, TheFirstSetsGoOnUntilOneAttachesEverything) {
   EXPECT_LE(run.counted_s, PipelineOptions{}.extraction.time_limit_s / kProbeShare + 0.05);
 }
 
+// Room before a weak connection: a boundary voxel that only a weak face could hold gets the
+// room-making of a voxel left over first. On this seed the Rabbit's third first set then
+// places all of them over normal faces (made room for 20); taking the weak faces first, that
+// set hung 14 voxels on weak faces and the reach round had to follow (2.6 s counted).
+TEST(PartRounds, NeighboursMakeRoomBeforeAWeakConnectionIsTaken) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const PipelineResult grid = table1_grid(dir + "/models/rabbit.off", 16, 16, 89, 2);
+  const RoundRun run = make_parts_with_seed(grid, 16, 89, 2);
+  ASSERT_TRUE(run.status) << run.status.error().message;
+  EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::FirstSet));
+  EXPECT_EQ(run.result.attach_tries, 3);
+  EXPECT_TRUE(run.result.attach.ok());
+  EXPECT_EQ(run.result.attach.weak, 0);
+  EXPECT_GT(run.result.attach.room_made, 0);
+}
+
 // Where it is tight, first sets that leave voxels unattached do not end the rounds: the
 // Buddha head's on this seed leave voxels over, the reach round after them places every one.
 TEST(PartRounds, AFirstSetThatLeavesVoxelsOverIsFollowedByTheReachRound) {
@@ -181,7 +198,7 @@ TEST(PartRounds, AFirstSetThatLeavesVoxelsOverIsFollowedByTheReachRound) {
   ASSERT_TRUE(run.status) << run.status.error().message;
   EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::Reach));
   EXPECT_TRUE(run.result.attach.ok());
-  EXPECT_EQ(run.result.attach_tries, 4);  // the first sets', then the reach round's
+  EXPECT_EQ(run.result.attach_tries, 2);  // the first set's, then the reach round's
   EXPECT_GT(run.result.attach.by_owner, 0);  // attached as the reach round planned
 }
 
