@@ -240,8 +240,8 @@ bool does_self_intersect(const TriMesh& mesh) {
   return PMP::does_self_intersect(m);
 }
 
-Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
-                                 int iterations) {
+Result<TriMesh> remesh_isotropic_whole(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
+                                       int iterations) {
   Mesh m;
   if (!to_surface_mesh(mesh, m)) return make_error(ErrorCode::Internal, "remeshing needs a manifold mesh");
   std::vector<Mesh::Face_index> selection;
@@ -269,6 +269,143 @@ Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>
   m.collect_garbage();
   if (!CGAL::is_closed(m)) return make_error(ErrorCode::GeometryFailure, "remeshing opened the surface");
   return from_surface_mesh(m);
+}
+
+
+/// Where the selection is a small part of the mesh, the remesher still walks all of it on
+/// every iteration (its tangential relaxation computes every vertex's normal; on the
+/// deformation's later rounds, a few hundred faces of 10,000-20,000, that was 0.014-0.04 s
+/// a call). So it runs on the faces that share a vertex with the selection, a submesh
+/// with a border, and the result is put back where the whole mesh's would be.
+///
+/// That gives the same mesh as remesh_isotropic_whole, element for element: the submesh keeps the
+/// order of the mesh's vertices and faces (and so of the edges inside it, each made by the
+/// first of its two faces, both in it), every vertex the remesher may move or look around
+/// has all its faces in it, and the edges only the submesh has (its border, round faces
+/// the remesher never changes) are not the selection's. New elements take the slots the
+/// whole mesh would give them: a removed one's, in the same order (Surface_mesh recycles
+/// them last removed first), else the next after all the mesh's. The compaction below is
+/// Surface_mesh::collect_garbage's (the last element kept fills the first hole), on the
+/// whole mesh's index space. A degenerate face anywhere (CGAL's repair then works on the
+/// whole mesh) takes remesh_isotropic_whole itself.
+Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
+                                 int iterations) {
+  const size_t nv = mesh.vertices.size(), nf = mesh.triangles.size();
+  if (faces.empty()) return remesh_isotropic_whole(mesh, faces, edge_length, iterations);
+  std::vector<uint8_t> near(nv, 0), in_sub(nf, 0);
+  for (int32_t f : faces)
+    for (int32_t v : mesh.triangles[size_t(f)]) near[size_t(v)] = 1;
+  size_t sub_faces = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    const auto& t = mesh.triangles[f];
+    in_sub[f] = near[size_t(t[0])] || near[size_t(t[1])] || near[size_t(t[2])];
+    sub_faces += in_sub[f];
+  }
+  if (sub_faces == nf) return remesh_isotropic_whole(mesh, faces, edge_length, iterations);
+  auto point = [&](int32_t v) {
+    const Vec3& p = mesh.vertices[size_t(v)];
+    return Point(p.x, p.y, p.z);
+  };
+  for (size_t f = 0; f < nf; ++f) {
+    const auto& t = mesh.triangles[f];
+    if (!in_sub[f] && CGAL::collinear(point(t[0]), point(t[1]), point(t[2])))
+      return remesh_isotropic_whole(mesh, faces, edge_length, iterations);
+  }
+  // The submesh: its vertices and faces in the mesh's order (`vertex_of`, `face_of`: the
+  // mesh's index of each).
+  std::vector<int32_t> sub_index(nv, -1), vertex_of, face_of, sub_face(nf, -1);
+  for (size_t f = 0; f < nf; ++f)
+    if (in_sub[f])
+      for (int32_t v : mesh.triangles[f]) sub_index[size_t(v)] = 0;
+  Mesh m;
+  for (size_t v = 0; v < nv; ++v)
+    if (sub_index[v] == 0) {
+      sub_index[v] = int32_t(vertex_of.size());
+      vertex_of.push_back(int32_t(v));
+      m.add_vertex(point(int32_t(v)));
+    }
+  for (size_t f = 0; f < nf; ++f) {
+    if (!in_sub[f]) continue;
+    const auto& t = mesh.triangles[f];
+    sub_face[f] = int32_t(face_of.size());
+    face_of.push_back(int32_t(f));
+    if (m.add_face(Mesh::Vertex_index(uint32_t(sub_index[size_t(t[0])])), Mesh::Vertex_index(uint32_t(sub_index[size_t(t[1])])),
+                   Mesh::Vertex_index(uint32_t(sub_index[size_t(t[2])]))) == Mesh::null_face())
+      return make_error(ErrorCode::Internal, "remeshing needs a manifold mesh");
+  }
+  auto border_halfedges = [&] {
+    size_t n = 0;
+    for (auto h : m.halfedges()) n += m.is_border(h);
+    return n;
+  };
+  const size_t border_before = border_halfedges();
+  std::vector<Mesh::Face_index> selection;
+  selection.reserve(faces.size());
+  for (int32_t f : faces) selection.push_back(Mesh::Face_index(uint32_t(sub_face[size_t(f)])));
+  try {
+    PMP::isotropic_remeshing(selection, edge_length, m, CGAL::parameters::number_of_iterations(iterations));
+  } catch (const std::exception& e) {
+    return make_error(ErrorCode::GeometryFailure, std::string("remeshing failed: ") + e.what());
+  }
+  for (auto f : m.faces())
+    if (PMP::is_degenerate_triangle_face(f, m)) return remesh_isotropic_whole(mesh, faces, edge_length, iterations);
+  if (border_halfedges() != border_before) return make_error(ErrorCode::GeometryFailure, "remeshing opened the surface");
+  // The whole mesh's index space: its own elements, then what the remesher appended.
+  const size_t sv = vertex_of.size(), sf = face_of.size();
+  const size_t total_v = nv + (m.num_vertices() - sv), total_f = nf + (m.num_faces() - sf);
+  auto full_vertex = [&](uint32_t i) { return i < sv ? size_t(vertex_of[i]) : nv + (i - sv); };
+  auto full_face = [&](uint32_t i) { return i < sf ? size_t(face_of[i]) : nf + (i - sf); };
+  std::vector<Vec3> position(total_v);
+  std::vector<uint8_t> v_removed(total_v, 0), f_removed(total_f, 0);
+  std::vector<std::array<size_t, 3>> corner(total_f);
+  for (size_t v = 0; v < nv; ++v) position[v] = mesh.vertices[v];
+  for (size_t f = 0; f < nf; ++f)
+    for (int c = 0; c < 3; ++c) corner[f][size_t(c)] = size_t(mesh.triangles[f][size_t(c)]);
+  for (uint32_t i = 0; i < m.num_vertices(); ++i) {
+    const Mesh::Vertex_index v(i);
+    const size_t w = full_vertex(i);
+    v_removed[w] = m.is_removed(v);
+    if (!v_removed[w]) position[w] = {m.point(v).x(), m.point(v).y(), m.point(v).z()};
+  }
+  for (uint32_t i = 0; i < m.num_faces(); ++i) {
+    const Mesh::Face_index f(i);
+    const size_t g = full_face(i);
+    f_removed[g] = m.is_removed(f);
+    if (f_removed[g]) continue;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      if (k < 3) corner[g][size_t(k)] = full_vertex(uint32_t(v.idx()));
+      ++k;
+    }
+    if (k != 3) return make_error(ErrorCode::Internal, "remeshing left a face that is not a triangle");
+  }
+  // Surface_mesh::collect_garbage's compaction: slot -> the element that ends there.
+  auto compact = [](const std::vector<uint8_t>& removed) {
+    std::vector<size_t> slot(removed.size());
+    for (size_t i = 0; i < slot.size(); ++i) slot[i] = i;
+    if (slot.empty()) return slot;
+    size_t i0 = 0, i1 = slot.size() - 1;
+    for (;;) {
+      while (!removed[slot[i0]] && i0 < i1) ++i0;
+      while (removed[slot[i1]] && i0 < i1) --i1;
+      if (i0 >= i1) break;
+      std::swap(slot[i0], slot[i1]);
+    }
+    slot.resize(removed[slot[i0]] ? i0 : i0 + 1);
+    return slot;
+  };
+  const std::vector<size_t> v_slot = compact(v_removed), f_slot = compact(f_removed);
+  std::vector<int32_t> renumber(total_v, -1);
+  TriMesh out;
+  out.vertices.reserve(v_slot.size());
+  for (size_t v : v_slot) {
+    renumber[v] = int32_t(out.vertices.size());
+    out.vertices.push_back(position[v]);
+  }
+  out.triangles.reserve(f_slot.size());
+  for (size_t f : f_slot)
+    out.triangles.push_back({renumber[corner[f][0]], renumber[corner[f][1]], renumber[corner[f][2]]});
+  return out;
 }
 
 double max_distance_to_surface(const TriMesh& reference, const std::vector<Vec3>& points) {

@@ -63,8 +63,14 @@ bool does_self_intersect(const TriMesh& mesh);
 
 /// CGAL's isotropic remeshing of the faces listed (all when empty) towards `edge_length`,
 /// `iterations` rounds. The mesh stays closed and manifold. Returns the remeshed mesh.
+/// CGAL works on the faces sharing a vertex with those listed only (its passes otherwise
+/// walk the whole mesh); the result is remesh_isotropic_whole's, element for element.
 Result<TriMesh> remesh_isotropic(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
                                  int iterations);
+/// The same on CGAL's copy of the whole mesh: the reference remesh_isotropic reproduces
+/// (and what it falls back to when a face is degenerate).
+Result<TriMesh> remesh_isotropic_whole(const TriMesh& mesh, const std::vector<int32_t>& faces, double edge_length,
+                                       int iterations);
 
 /// The largest distance from any of `points` to the surface of `reference` (AABB tree).
 double max_distance_to_surface(const TriMesh& reference, const std::vector<Vec3>& points);
