@@ -285,10 +285,18 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   // waits for it. (The future's destructor waits too, on every early return.)
   // It leaves the deformation a core of its own: two saliency threads beside it made three
   // on the two cores of the machine Table 1 is measured on.
+  // When the deformation is done first, this thread joins the saliency's loops (step 6).
   SaliencyOptions beside = options.saliency;
   if (beside.max_threads == 0) beside.max_threads = std::max(1u, worker_count() - 1);
-  std::future<MeshSaliency> saliency_job =
-      std::async(std::launch::async, [&r, beside] { return compute_mesh_saliency(r.input_mesh, beside); });
+  SharedLoops saliency_loops;  // outlives the job: the future's destructor waits for it
+  beside.loops = &saliency_loops;
+  std::future<MeshSaliency> saliency_job = std::async(std::launch::async, [&r, beside, &saliency_loops] {
+    struct Finish {
+      SharedLoops& loops;
+      ~Finish() { loops.finish(); }
+    } finish{saliency_loops};
+    return compute_mesh_saliency(r.input_mesh, beside);
+  });
   // CGAL's isotropic remeshing can fold a coarse input at a sharp crease (Table 1's
   // low-poly rabbit): where remeshing the folded cells again does not mend it, the same
   // grid is deformed again on split edges, which cannot fold, before another placement is
@@ -340,6 +348,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 
   // 6. Mesh saliency (Lee et al. 2005) on the input, and the saliency connection graph.
   //    The stage's time is what the run waits for it here.
+  saliency_loops.help();
   r.saliency = saliency_job.get();
   r.saliency_graph = build_saliency_graph(r.grid, r.classes, r.input_mesh.vertices, r.saliency.per_vertex);
   r.saliency_edges = int64_t(r.saliency_graph.edges.size());

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "interlock/mesh.h"
+#include "interlock/parallel.h"
 
 namespace interlock {
 
@@ -28,6 +29,8 @@ struct SaliencyOptions {
   double epsilon_fraction = 0.003;  ///< eps as a fraction of the bounding-box diagonal
   size_t max_vertices = 50000;      ///< above this, evaluate on a subset (see above)
   unsigned max_threads = 0;         ///< 0: worker_count(); the result is the same with any
+  /// When set, the loops run through it, so that another thread can join them (parallel.h).
+  SharedLoops* loops = nullptr;
 };
 
 struct MeshSaliency {

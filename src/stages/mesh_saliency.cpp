@@ -118,7 +118,13 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
   }
   std::vector<std::array<double, 8>> g(points.size());
   std::vector<size_t> neighbours(points.size(), 0);
-  parallel_for((points.size() + 255) / 256, [&](size_t block) {
+  auto loop = [&](size_t n, auto&& body) {
+    if (options.loops)
+      options.loops->parallel_for(n, body, options.max_threads);
+    else
+      parallel_for(n, body, options.max_threads);
+  };
+  loop((points.size() + 255) / 256, [&](size_t block) {
     thread_local std::vector<std::pair<uint32_t, double>> found;
     const size_t end = std::min(points.size(), (block + 1) * 256);
     for (size_t i = block * 256; i < end; ++i) {
@@ -140,7 +146,7 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
       }
       for (size_t k = 0; k < 8; ++k) g[i][k] = den[k] > 0 ? num[k] / den[k] : 0.0;
     }
-  }, options.max_threads);
+  });
   double total_neighbours = 0;
   for (size_t n : neighbours) total_neighbours += double(n);
   out.mean_neighbours = total_neighbours / double(points.size());
@@ -150,13 +156,13 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
   if (!subset) {
     for (size_t i = 0; i < nv; ++i) nearest[i] = uint32_t(i);
   } else {
-    parallel_for(nv, [&](size_t i) {
+    loop(nv, [&](size_t i) {
       uint32_t idx = 0;
       double d2 = 0;
       const double q[3] = {mesh.vertices[i].x, mesh.vertices[i].y, mesh.vertices[i].z};
       tree.knnSearch(q, 1, &idx, &d2);
       nearest[i] = idx;
-    }, options.max_threads);
+    });
   }
   std::vector<double> magnitudes(curvature.size());
   for (size_t i = 0; i < curvature.size(); ++i) magnitudes[i] = std::abs(curvature[i]);

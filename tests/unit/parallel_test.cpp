@@ -1,9 +1,11 @@
 // parallel_for's contract: every index exactly once, whatever the thread limit, and an
-// exception thrown by an item comes out of the loop.
+// exception thrown by an item comes out of the loop; SharedLoops' the same with a thread
+// joining the loops, which it then takes part in until finish().
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "interlock/parallel.h"
@@ -34,6 +36,50 @@ TEST(Parallel, TheFirstExceptionComesOut) {
       EXPECT_EQ(ran.load(), 124);  // one thread: in order, and it stops there
     }
   }
+}
+
+TEST(SharedLoops, AHelperTakesPartAndEveryIndexRunsOnce) {
+  // The owner's loops on one thread of its own, a helper joining: the owner's first item
+  // of each loop waits until the helper has run one, so the helper surely takes part.
+  SharedLoops loops;
+  std::atomic<int> by_helper{0};
+  std::vector<std::vector<std::atomic<int>>> visits(3);
+  for (auto& v : visits) v = std::vector<std::atomic<int>>(200);
+  thread_local bool helping = false;
+  std::thread helper([&] {
+    helping = true;
+    loops.help();
+  });
+  std::thread owner([&] {
+    for (size_t l = 0; l < visits.size(); ++l) {
+      std::atomic<bool> helped{false};
+      loops.parallel_for(visits[l].size(), [&](size_t i) {
+        if (helping) {
+          ++by_helper;
+          helped = true;
+        } else if (i == 0) {
+          while (!helped) std::this_thread::yield();
+        }
+        ++visits[l][i];
+      }, 1);
+    }
+    loops.finish();
+  });
+  owner.join();
+  helper.join();  // help() returned after finish()
+  for (size_t l = 0; l < visits.size(); ++l)
+    for (size_t i = 0; i < visits[l].size(); ++i) ASSERT_EQ(visits[l][i].load(), 1) << "loop " << l << " item " << i;
+  EXPECT_GE(by_helper.load(), 3);  // at least one item of each loop
+}
+
+TEST(SharedLoops, HelpAfterFinishReturnsAndAnExceptionComesOut) {
+  SharedLoops loops;
+  EXPECT_THROW(loops.parallel_for(50, [](size_t i) {
+    if (i == 7) throw std::runtime_error("item 7");
+  }, 1),
+               std::runtime_error);
+  loops.finish();
+  loops.help();  // returns at once
 }
 
 }  // namespace
