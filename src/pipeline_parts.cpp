@@ -173,8 +173,10 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       // neighbouring parts make room (make_room_for_unattached) and the attachment goes on.
       // Weak connections only after that: a voxel that could hang on by a weak face was
       // otherwise never given the room a normal connection needed (Table 1's Rabbit, seed
-      // 2: its third set had 3 weak voxels, all placed normally this way, where the reach
-      // round took 2.1 counted s more).
+      // 2: its third set hung 14 voxels on weak faces; this way every voxel is placed over a
+      // normal face, where the reach round took 2.1 counted s more). The weak pass is the
+      // whole attachment again with the fallback on: its passes over normal faces place
+      // nothing new (they stalled just before), a few milliseconds.
       AttachOptions normal = attach;
       normal.weak_fallback = false;
       AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, normal);
