@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -40,7 +41,8 @@ TEST(Parallel, TheFirstExceptionComesOut) {
 
 TEST(SharedLoops, AHelperTakesPartAndEveryIndexRunsOnce) {
   // The owner's loops on one thread of its own, a helper joining: the owner's first item
-  // of each loop waits until the helper has run one, so the helper surely takes part.
+  // of each loop waits until the helper has run one, so the helper surely takes part. The
+  // wait is bounded: a helper that never joins fails the test instead of hanging it.
   SharedLoops loops;
   std::atomic<int> by_helper{0};
   std::vector<std::vector<std::atomic<int>>> visits(3);
@@ -58,7 +60,8 @@ TEST(SharedLoops, AHelperTakesPartAndEveryIndexRunsOnce) {
           ++by_helper;
           helped = true;
         } else if (i == 0) {
-          while (!helped) std::this_thread::yield();
+          const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+          while (!helped && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
         }
         ++visits[l][i];
       }, 1);
