@@ -180,7 +180,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       AttachOptions normal = attach;
       normal.weak_fallback = false;
       AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, normal);
-      for (int pass = 0; pass < 3 && limited && !report.ok() && int64_t(report.unattached.size()) <= kRoomVoxels; ++pass) {
+      for (int pass = 0; pass < 3 && limited && !report.ok() && int64_t(report.unattached.size()) <= kRoomRepairVoxels; ++pass) {
         auto whole_parts = [&](const PartLayout& l) {
           for (int p = 1; p <= l.part_count; ++p)
             if (material_pieces(l, r.voxels, PartId(p)) != 1) return false;

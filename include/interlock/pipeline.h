@@ -258,10 +258,18 @@ constexpr double crumb_volume_mm3(double voxel_size) { return kCrumbVoxels * vox
 /// Where a build volume limits the parts, sets without a margin are tried before the
 /// reach round on this fraction of the time limit, all of them together (make_parts).
 constexpr double kProbeShare = 16;
+/// An attempt whose attachment left at most this many voxels is close enough for the
+/// automatic count's second try (kClosestRetryShare).
+constexpr int64_t kRoomVoxels = 40;
 /// At most this many boundary voxels left over are placed by making room in their
 /// neighbouring parts (make_room_for_unattached), each repair moving at most kRoomCells.
-constexpr int64_t kRoomVoxels = 40;
-constexpr int64_t kRoomCells = 12;
+/// Table 1's volumes, seeds 1-24 (40 and 12 before): the Duck's sets without a margin
+/// leave 2-75 voxels, mostly for the volume; with 80 and 30 its runs need fewer sets
+/// (counted search median 0.63 -> 0.46 s, extract+attach wall 0.167 -> 0.133 s), the
+/// Rabbit finds 16 of 24 instead of 15 (counted median 11.5 -> 10.8 s), Bimba, Max Planck,
+/// Bunny and the Buddha head the same counted medians. 60 cells added nothing to 30.
+constexpr int64_t kRoomRepairVoxels = 80;
+constexpr int64_t kRoomCells = 30;
 /// Peak resident set size of this process so far, KiB (0 where unknown).
 int64_t peak_rss_kib();
 
