@@ -120,6 +120,39 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   double probe_spent = 0;
   for (int round = first_round; round < rounds; ++round) steps.push_back({round, false});
   std::optional<Error> last_error;
+  // Where margin-0 layouts crowd the boundary voxels out: when the reach round made no set
+  // of parts (its boxes too tight to extract from), the margin-0 round after it knows
+  // which voxels the earlier margin-0 sets left over, and around each (its owner in the
+  // reach and the owner's face neighbours) a cell's box is its reach, elsewhere the cell
+  // alone: the parts leave room there, and stay as loose as margin 0 elsewhere. Table 1's
+  // Rabbit finds parts on 40 of seeds 1-48 instead of 35 (seeds 1-8: 8, not 6); Duck,
+  // Bimba, Max Planck, Bunny and the Buddha head find all of seeds 1-24 as before, with
+  // the same counted medians. Not in the first sets (the Duck's later ones took longer: counted
+  // median 0.46 -> 0.72 s), nor after a reach round that made sets (the Buddha head's
+  // seed 13 and the pumpkin's second try in the MINI then lost the plain set that
+  // attached), nor on every other set only (the Rabbit 17 of 24).
+  std::vector<MaterialBox> crowded;  // per cell, once a margin-0 set left voxels over
+  bool reach_made_sets = false;
+  auto note_crowded = [&](const PartLayout& layout, const std::vector<CellIndex>& left) {
+    if (!limited) return;
+    for (CellIndex v : left) {
+      const CellIndex o = owners[size_t(v)];
+      if (o < 0) continue;
+      if (crowded.empty()) {
+        crowded.resize(reach.size());
+        for (size_t c = 0; c < crowded.size(); ++c) {
+          const auto q = r.grid.cell_coords(CellIndex(c));
+          const Vec3 lo{double(q[0]), double(q[1]), double(q[2])};
+          crowded[c] = {lo, lo + Vec3{1, 1, 1}};
+        }
+      }
+      crowded[size_t(o)] = reach[size_t(o)];
+      for (int d = 0; d < 6; ++d) {
+        const CellIndex q = layout.neighbour(o, d);
+        if (q >= 0 && domain_cells[size_t(q)]) crowded[size_t(q)] = reach[size_t(q)];
+      }
+    }
+  };
   for (size_t k = 0; k < steps.size(); ++k) {
     const int round = steps[k].round;
     const bool last = k + 1 == steps.size();
@@ -155,6 +188,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       // time is spent: eight sets could take the next counts' time too.
       if (tries > first_try && extract.clock->seconds() - rounds_started >= options.extraction.time_limit_s) break;
       extract.seed = options.grid.seed + uint64_t(tries - 1 + options.sets_before) * 0x9e3779b97f4a7c15ull;
+      if (round == 0) extract.reach = !steps[k].probe && !reach_made_sets && !crowded.empty() ? &crowded : nullptr;
       auto extracted = extract_parts(r.grid.dims, internal, extract);
       if (!extracted) {
         // A round the check before the search refused says less than an earlier one whose
@@ -196,6 +230,8 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       if (!report.ok() && attach.weak_fallback)
         add_attach_report(report, attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach));
       ++made;
+      if (round == 0) note_crowded(initial, report.unattached);
+      reach_made_sets = reach_made_sets || round < 0;
       if (!have || worse(r.attach, report)) {
         r.boundary_margin_voxels = margin;
         r.search_round = steps[k].probe ? PipelineResult::SearchRound::FirstSet

@@ -188,6 +188,33 @@ TEST(PartRounds, NeighboursMakeRoomBeforeAWeakConnectionIsTaken) {
   EXPECT_GT(run.result.attach.room_made, 0);
 }
 
+// The margin-0 round after the reach round remembers where the earlier margin-0 sets left
+// voxels over and gives the cells there their reach boxes. Table 1's Rabbit, seed 5, with
+// the Table 1 runs' 20 s: its first set leaves 16 voxels, the reach round finds nothing,
+// and the margin-0 round's sets then attach every voxel; with plain cell boxes there all
+// eight of that round's sets and margin 1's left voxels over (the run failed).
+TEST(PartRounds, TheMarginZeroRoundLeavesRoomWhereEarlierSetsLeftVoxels) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const PipelineResult grid = table1_grid(dir + "/models/rabbit.off", 16, 16, 89, 5);
+  RoundRun run{Ok{}, grid};
+  PipelineOptions o;
+  o.extraction.parts = 16;
+  o.extraction.time_limit_s = 20;
+  o.build_volume_mm = {89, 89, 89};
+  o.grid.seed = 5;
+  SearchClock clock;
+  o.extraction.clock = &clock;
+  run.status = make_parts(run.result, o);
+  ASSERT_TRUE(run.status) << run.status.error().message;
+  EXPECT_TRUE(run.result.verification.ok);
+  EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::Margin));
+  EXPECT_EQ(run.result.boundary_margin_voxels, 0);
+  EXPECT_TRUE(run.result.attach.ok());
+  EXPECT_EQ(run.result.attach.weak, 0);
+  EXPECT_GE(run.result.attach_tries, 2);  // the first sets', then this round's
+}
+
 // Where it is tight, first sets that leave voxels unattached do not end the rounds: the
 // Buddha head's on this seed leave voxels over, the reach round after them places every one.
 TEST(PartRounds, AFirstSetThatLeavesVoxelsOverIsFollowedByTheReachRound) {
