@@ -127,9 +127,9 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // alone: the parts leave room there, and stay as loose as margin 0 elsewhere. Table 1's
   // Rabbit finds parts on 40 of seeds 1-48 instead of 35 (seeds 1-8: 8, not 6); Duck,
   // Bimba, Max Planck, Bunny and the Buddha head find all of seeds 1-24 as before, with
-  // the same counted medians. Not in the first sets (the Duck's later ones took longer: counted
-  // median 0.46 -> 0.72 s), nor after a reach round that made sets (the Buddha head's
-  // seed 13 and the pumpkin's second try in the MINI then lost the plain set that
+  // the same counted medians. Not in the first sets (the Duck's later ones took longer:
+  // counted median 0.46 -> 0.72 s), nor after a reach round that made sets (the Buddha
+  // head's seed 13 and the pumpkin's second try in the MINI then lost the plain set that
   // attached), nor on every other set only (the Rabbit 17 of 24).
   std::vector<MaterialBox> crowded;  // per cell, once a margin-0 set left voxels over
   bool reach_made_sets = false;
