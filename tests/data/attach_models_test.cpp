@@ -125,10 +125,13 @@ struct RoundRun {
   double counted_s = 0;
 };
 
-RoundRun make_parts_with_seed(const PipelineResult& grid, int parts, double volume_mm, uint64_t seed) {
+/// `time_limit_s` > 0: that budget instead of the default (Table 1's runs use 20 s).
+RoundRun make_parts_with_seed(const PipelineResult& grid, int parts, double volume_mm, uint64_t seed,
+                              double time_limit_s = 0) {
   RoundRun run{Ok{}, grid};
   PipelineOptions o;
   o.extraction.parts = parts;
+  if (time_limit_s > 0) o.extraction.time_limit_s = time_limit_s;
   o.build_volume_mm = {volume_mm, volume_mm, volume_mm};
   o.grid.seed = seed;  // the extraction's seed (the grid is already made)
   SearchClock clock;
@@ -197,15 +200,7 @@ TEST(PartRounds, TheMarginZeroRoundLeavesRoomWhereEarlierSetsLeftVoxels) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
   const PipelineResult grid = table1_grid(dir + "/models/rabbit.off", 16, 16, 89, 5);
-  RoundRun run{Ok{}, grid};
-  PipelineOptions o;
-  o.extraction.parts = 16;
-  o.extraction.time_limit_s = 20;
-  o.build_volume_mm = {89, 89, 89};
-  o.grid.seed = 5;
-  SearchClock clock;
-  o.extraction.clock = &clock;
-  run.status = make_parts(run.result, o);
+  const RoundRun run = make_parts_with_seed(grid, 16, 89, 5, 20);
   ASSERT_TRUE(run.status) << run.status.error().message;
   EXPECT_TRUE(run.result.verification.ok);
   EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::Margin));
