@@ -29,6 +29,7 @@ add_library(interlock_core STATIC
   detail/voxel_components.cpp
   detail/mean_curvature.cpp
   detail/box_union_mesh.cpp
+  detail/gaussian_sums.cpp
   detail/sha256.cpp
   stages/output_folder.cpp
   stages/part_solids.cpp

@@ -14,8 +14,10 @@
 //   Above `max_vertices` the sums run over that many vertices evenly spread over the vertex
 //   order, and the other vertices take the value of their nearest evaluated vertex, which
 //   keeps the cost bounded on meshes of a million faces.
-// Cost: one kd-tree (nanoflann) radius search at 24 eps per evaluated vertex; all eight
-//   Gaussians are accumulated from that one neighbour list; parallel over vertices.
+// Cost: every pair of evaluated vertices closer than 24 eps weighed once for both, all
+//   eight Gaussians from three exponentials (detail::gaussian_sums: cells 24 eps wide, in
+//   27 classes run one after another, each class's cells in parallel); nanoflann only for
+//   the nearest evaluated vertex above `max_vertices`.
 #pragma once
 
 #include <vector>

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 
+#include "detail/gaussian_sums.h"
 #include "detail/mean_curvature.h"
 #include "interlock/parallel.h"
 
@@ -25,11 +27,9 @@ struct Cloud {
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, uint32_t>;
 
 constexpr std::array<double, 5> kScales = {2, 3, 4, 5, 6};  // in eps
-// The eight distinct Gaussians: s and 2s for each scale.
-constexpr std::array<double, 8> kSigmas = {2, 3, 4, 5, 6, 8, 10, 12};
 constexpr int sigma_index(double s) {
   for (int i = 0; i < 8; ++i)
-    if (kSigmas[size_t(i)] == s) return i;
+    if (detail::kSaliencySigmas[size_t(i)] == s) return i;
   return -1;
 }
 
@@ -104,49 +104,17 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
     point_curvature.push_back(curvature[i]);
   }
   out.evaluated_vertices = points.size();
-  Cloud cloud{&points};
-  Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  tree.buildIndex();
 
   // G(C, sigma) for the eight sigmas at every evaluated point.
-  const double radius = 2 * kSigmas.back() * eps;
-  const double inv_two_eps2 = 1.0 / (2 * eps * eps);
-  std::array<double, 8> kSigma2{}, kInvSigma2{};
-  for (size_t k = 0; k < 8; ++k) {
-    kSigma2[k] = kSigmas[k] * kSigmas[k];
-    kInvSigma2[k] = 1.0 / kSigma2[k];
-  }
-  std::vector<std::array<double, 8>> g(points.size());
-  std::vector<size_t> neighbours(points.size(), 0);
-  auto loop = [&](size_t n, auto&& body) {
+  const detail::LoopRunner loop = [&](size_t n, const std::function<void(size_t)>& body) {
     if (options.loops)
       options.loops->parallel_for(n, body, options.max_threads);
     else
       parallel_for(n, body, options.max_threads);
   };
-  loop((points.size() + 255) / 256, [&](size_t block) {
-    thread_local std::vector<std::pair<uint32_t, double>> found;
-    const size_t end = std::min(points.size(), (block + 1) * 256);
-    for (size_t i = block * 256; i < end; ++i) {
-      found.clear();
-      const double q[3] = {points[i].x, points[i].y, points[i].z};
-      tree.radiusSearch(q, radius * radius, found, nanoflann::SearchParams(32, 0, false));
-      neighbours[i] = found.size();
-      std::array<double, 8> num{}, den{};
-      for (const auto& [j, d2] : found) {
-        const double t = d2 * inv_two_eps2;  // |x - v|^2 / (2 eps^2)
-        const double c = point_curvature[j];
-        // Gaussians whose 2-sigma ball holds the point: sigma^2 > t / 2 (in eps units).
-        for (size_t k = 8; k-- > 0;) {
-          if (t >= 2.0 * kSigma2[k]) break;  // sigmas are ascending: smaller ones are out too
-          const double w = std::exp(-t * kInvSigma2[k]);
-          num[k] += w * c;
-          den[k] += w;
-        }
-      }
-      for (size_t k = 0; k < 8; ++k) g[i][k] = den[k] > 0 ? num[k] / den[k] : 0.0;
-    }
-  });
+  const detail::GaussianSums sums = detail::gaussian_sums(points, point_curvature, eps, loop);
+  const std::vector<std::array<double, 8>>& g = sums.g;
+  const std::vector<uint32_t>& neighbours = sums.neighbours;
   double total_neighbours = 0;
   for (size_t n : neighbours) total_neighbours += double(n);
   out.mean_neighbours = total_neighbours / double(points.size());
@@ -156,6 +124,9 @@ MeshSaliency compute_mesh_saliency(const TriMesh& mesh, const SaliencyOptions& o
   if (!subset) {
     for (size_t i = 0; i < nv; ++i) nearest[i] = uint32_t(i);
   } else {
+    Cloud cloud{&points};
+    Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    tree.buildIndex();
     loop(nv, [&](size_t i) {
       uint32_t idx = 0;
       double d2 = 0;

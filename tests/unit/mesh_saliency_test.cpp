@@ -6,7 +6,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "detail/gaussian_sums.h"
 #include "detail/mean_curvature.h"
+#include "interlock/parallel.h"
+#include "interlock/random.h"
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_saliency.h"
 #include "interlock/saliency_graph.h"
@@ -93,6 +96,67 @@ TEST(MeshSaliency, SubsetEvaluationAboveTheVertexBudget) {
   const size_t top = size_t(std::max_element(s.per_vertex.begin(), s.per_vertex.end()) - s.per_vertex.begin());
   const Vec3 p = m.vertices[top];
   EXPECT_LT(std::acos(std::clamp(p.x / norm(p), -1.0, 1.0)), 0.4);
+}
+
+TEST(GaussianSums, EveryPairWithinReachAsTheDirectSumHasIt) {
+  // Points on a wavy sheet and a ball, the cells two or three reaches wide and some points
+  // on cell borders: each point's eight averages and its neighbour count against the sum
+  // over every other point, within 1e-12 of the values' range (the weights of the narrow
+  // widths come from powers of one exponential), and the counts exactly.
+  const double eps = 0.05;
+  std::vector<Vec3> points;
+  std::vector<double> values;
+  Rng rng(7);
+  for (int i = 0; i < 1500; ++i) {
+    const double x = rng.uniform() * 6, y = rng.uniform() * 4;
+    points.push_back({x, y, 0.3 * std::sin(2 * x) * std::cos(3 * y)});
+    values.push_back(std::sin(x + y));
+  }
+  for (int i = 0; i < 400; ++i) {
+    Vec3 d{rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+    points.push_back(Vec3{3, 2, 2} + d * (1.0 / norm(d)));
+    values.push_back(rng.uniform() * 4 - 2);
+  }
+  const double reach = 2 * detail::kSaliencySigmas.back() * eps;
+  for (int i = 0; i < 30; ++i) {  // exactly on a cell border, and pairs exactly a reach apart
+    points.push_back({reach * 2, 0.5 + 0.1 * i, 0});
+    values.push_back(1);
+    points.push_back({reach * 3, 0.5 + 0.1 * i, 0});
+    values.push_back(-1);
+  }
+  const detail::LoopRunner serial = [](size_t n, const std::function<void(size_t)>& body) {
+    for (size_t i = 0; i < n; ++i) body(i);
+  };
+  const detail::GaussianSums got = detail::gaussian_sums(points, values, eps, serial);
+  ASSERT_EQ(got.g.size(), points.size());
+  size_t most = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    std::array<double, 8> num{}, den{};
+    uint32_t count = 0;
+    for (size_t j = 0; j < points.size(); ++j) {
+      const Vec3 d = points[i] - points[j];
+      const double d2 = dot(d, d);
+      count += d2 < reach * reach;
+      // t in units of 2 eps^2, as the sums take it (points exactly 2 sigma apart are out).
+      const double t = d2 * (1.0 / (2 * eps * eps));
+      for (size_t k = 0; k < 8; ++k) {
+        const double s2 = detail::kSaliencySigmas[k] * detail::kSaliencySigmas[k];
+        if (!(t < 2 * s2)) continue;
+        const double w = std::exp(-t / s2);
+        num[k] += w * values[j];
+        den[k] += w;
+      }
+    }
+    EXPECT_EQ(got.neighbours[i], count) << i;
+    most = std::max<size_t>(most, count);
+    for (size_t k = 0; k < 8; ++k) EXPECT_NEAR(got.g[i][k], num[k] / den[k], 4e-12) << i << " sigma " << k;
+  }
+  EXPECT_GT(most, 100u);  // the sums do reach across cells
+  // In parallel (the classes of cells, each on any thread): bit for bit the same.
+  const detail::LoopRunner threads = [](size_t n, const std::function<void(size_t)>& body) { parallel_for(n, body, 2); };
+  const detail::GaussianSums again = detail::gaussian_sums(points, values, eps, threads);
+  EXPECT_EQ(again.g, got.g);
+  EXPECT_EQ(again.neighbours, got.neighbours);
 }
 
 TEST(MeshSaliency, TheSameOnOneThreadAsOnAll) {
