@@ -7,7 +7,6 @@
 #include "interlock/parallel.h"
 #include "interlock/pipeline.h"
 
-#include "cgal/surface_ops.h"
 #include "io/three_mf.h"
 
 namespace interlock {
@@ -103,22 +102,16 @@ Status place_parts_for_print(PipelineResult& r, const PipelineOptions& options) 
       return;
     }
     // Rounding the turned part rounds its coordinates anew, and a needle face of the cut
-    // can come out degenerate (a 1M-triangle Buddha head's part 4). The other quarter
-    // turns about z that fit (the same face on the bed) round differently, and CGAL can
-    // collapse the degenerate faces; both are tried before the set of parts is given up
-    // (that costs a whole new CSG).
+    // can come out degenerate (a 1M-triangle Buddha head's part 4): the settling flips or
+    // collapses such faces away (CGAL). The other quarter turns about z that fit (the same
+    // face on the bed) round differently; they are tried before the set of parts is given
+    // up (that costs a whole new CSG).
     for (int q = 0; q < 4; ++q) {
       PrintPose pose = q == 0 ? first : turned_about_z(cut, first, q, options.build_volume_mm);
       if (!pose.fits) continue;
       pose.mesh = round_to_float(pose.mesh, io::three_mf_coordinate);
       int fixes = 0;
-      std::string d = settle_rounded_mesh(pose.mesh, fixes, io::three_mf_coordinate);
-      if (d.find("degenerate") != std::string::npos)
-        if (auto collapsed = cgal::remove_degenerate_faces(pose.mesh)) {
-          pose.mesh = round_to_float(collapsed.value(), io::three_mf_coordinate);
-          ++fixes;
-          d = settle_rounded_mesh(pose.mesh, fixes, io::three_mf_coordinate);
-        }
+      const std::string d = settle_rounded_mesh(pose.mesh, fixes, io::three_mf_coordinate);
       if (d.empty()) {
         failures[i].clear();
         repairs[i] = fixes;

@@ -38,7 +38,7 @@ struct CutReport {
   double parts_volume_mm3 = 0;  ///< their sum (the model less the clearance)
   int fallbacks = 0;            ///< parts that needed a method after the first
   int slivers = 0;              ///< loose crumbs dropped (see cut_parts)
-  int rounding_repairs = 0;     ///< folds from float32 rounding repaired locally
+  int rounding_repairs = 0;     ///< folds and flat faces from float32 rounding repaired locally
   double sliver_volume_mm3 = 0;
 };
 
@@ -53,8 +53,9 @@ using CoordinateRounding = float (*)(double);
 /// then coincide; drops faces that lose a corner in the merge.
 TriMesh round_to_float(const TriMesh& mesh, CoordinateRounding round = nullptr);
 
-/// A rounded mesh made fit for its file: checked (part_mesh_defect), folds the rounding
-/// made repaired locally (counted in `repairs`), rounded the same way and checked again; a
+/// A rounded mesh made fit for its file: checked (part_mesh_defect), folds and flat faces
+/// the rounding made repaired locally (counted in `repairs`), rounded the same way and
+/// checked again; a
 /// clean mesh's vertices are then numbered by first use (renumber_by_first_use). The
 /// remaining defect, empty when clean.
 std::string settle_rounded_mesh(TriMesh& mesh, int& repairs, CoordinateRounding round = nullptr);

@@ -149,10 +149,20 @@ std::string settle_rounded_mesh(TriMesh& mesh, int& repairs, CoordinateRounding 
   // apex almost on the opposite edge) over its neighbour. CGAL's local repair removes the
   // fold and refills the patch (a few faces, well below a tenth of a millimetre); the
   // result is rounded and checked again.
-  for (int pass = 0; pass < 2 && defect == "self-intersecting"; ++pass) {
-    auto repaired = cgal::repair_self_intersections(mesh);
+  // Or it puts the apex exactly on the opposite edge: a flat triangle, which CGAL's
+  // remove_degenerate_faces flips or collapses away (no new point, so the rounding after it
+  // moves nothing). Table 1's Buddha head lost one part in 5-8 seeds to it, each then cut
+  // with Nef (3.4-4.7 s of CSG instead of 0.65).
+  for (int pass = 0; pass < 3; ++pass) {
+    Result<TriMesh> repaired = make_error(ErrorCode::Internal, "no repair");
+    if (defect == "self-intersecting") {
+      auto r = cgal::repair_self_intersections(mesh);
+      if (r) repaired = std::move(r.value().mesh);
+    } else if (defect.find("degenerate faces") != std::string::npos) {
+      repaired = cgal::remove_degenerate_faces(mesh);
+    }
     if (!repaired) break;
-    mesh = round_to_float(repaired.value().mesh, round);
+    mesh = round_to_float(repaired.value(), round);
     ++repairs;
     defect = part_mesh_defect(mesh);
   }

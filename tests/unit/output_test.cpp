@@ -77,6 +77,13 @@ TEST(RemoveDegenerateFaces, ANeedleOnABoxEdgeCollapsesToTheBox) {
   ASSERT_TRUE(fixed) << fixed.error().message;
   EXPECT_EQ(part_mesh_defect(fixed.value()), "");
   EXPECT_NEAR(signed_volume(fixed.value()), 6000.0, 1e-9);
+  // The cut's rounding leaves such faces too (Table 1's Buddha head, seeds 20, 21, 23): the
+  // settling repairs them there, where they used to send the part to Nef.
+  TriMesh settled = m;
+  int repairs = 0;
+  EXPECT_EQ(settle_rounded_mesh(settled, repairs), "");
+  EXPECT_EQ(repairs, 1);
+  EXPECT_NEAR(signed_volume(settled), 6000.0, 1e-9);
 }
 
 TEST(OutputFolder, ReplacesOnlyWithForceAndLeavesNoTemporary) {
