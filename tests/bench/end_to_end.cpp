@@ -40,9 +40,11 @@ constexpr Case kCases[] = {{"duck.obj", 11, 6},      {"bimba.obj", 11, 8},      
 std::string check_folder(const std::string& dir, double limit) {
   auto a = read_assembly(dir);
   if (!a) return a.error().message;
+  // As `interlock verify` checks a folder: the interlocking on the voxels, the build
+  // volume on the part files (a part's voxel box may overhang the printer where its end
+  // voxels are partly empty: the parts are sized by their material).
   VerifyOptions v;
   v.group_size = a.value().group_size;
-  v.build_volume = full_build_volume(a.value().build_volume_mm, a.value().voxel_size_mm);
   const VerifyReport report = verify_interlocking(a.value().layout, v);
   if (!report.ok) return "verify: " + report.failures[0].message;
   for (const std::string& f : a.value().part_files) {
