@@ -51,7 +51,8 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
   INTERLOCK_TRY(r.cut, cut_parts(r.model, solids, options.csg, crumb_volume_mm3(h)));
   if (r.cut.rounding_repairs > 0)
     r.warnings.push_back(std::to_string(r.cut.rounding_repairs) +
-                         " float32-rounding folds in the cut faces were repaired locally (CGAL remove_self_intersections)");
+                         " float32-rounding folds or flat faces in the cut faces were repaired locally " +
+                         "(CGAL remove_self_intersections, remove_degenerate_faces)");
   if (r.cut.slivers > 0)
     r.warnings.push_back("dropped " + std::to_string(r.cut.slivers) + " loose crumbs of the model at the seams (" +
                          std::to_string(r.cut.sliver_volume_mm3) + " mm^3 in all)");
