@@ -57,11 +57,13 @@ GaussianSums gaussian_sums(const std::vector<Vec3>& points, const std::vector<do
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
   double cell = reach;
   std::array<int64_t, 3> dims{};
-  for (;;) {
-    for (int a = 0; a < 3; ++a) dims[size_t(a)] = int64_t(std::floor((hi[a] - lo[a]) / cell)) + 1;
-    if (dims[0] * dims[1] * dims[2] <= (int64_t(1) << 22)) break;
+  for (;;) {  // counted in doubles first: no overflow whatever the points' spread
+    double product = 1;
+    for (int a = 0; a < 3; ++a) product *= std::floor((hi[a] - lo[a]) / cell) + 1;
+    if (product <= double(int64_t(1) << 22)) break;
     cell *= 2;
   }
+  for (int a = 0; a < 3; ++a) dims[size_t(a)] = int64_t(std::floor((hi[a] - lo[a]) / cell)) + 1;
   auto coord = [&](const Vec3& p, int a) {
     return std::clamp<int64_t>(int64_t(std::floor((p[a] - lo[a]) / cell)), 0, dims[size_t(a)] - 1);
   };
