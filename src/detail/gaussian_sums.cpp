@@ -114,15 +114,15 @@ GaussianSums gaussian_sums(const std::vector<Vec3>& points, const std::vector<do
       for (int dx = -1; dx <= 1; ++dx)
         if (dz > 0 || (dz == 0 && (dy > 0 || (dy == 0 && dx > 0)))) forward.push_back({dx, dy, dz});
   for (int cls = 0; cls < 27; ++cls) {
-    std::vector<int64_t> todo;
+    std::vector<int64_t> occupied;  // this class's cells that hold points
     for (int64_t z = cls / 9; z < dims[2]; z += 3)
       for (int64_t y = (cls / 3) % 3; y < dims[1]; y += 3)
         for (int64_t x = cls % 3; x < dims[0]; x += 3) {
           const int64_t id = x + dims[0] * (y + dims[1] * z);
-          if (start[size_t(id) + 1] > start[size_t(id)]) todo.push_back(id);
+          if (start[size_t(id) + 1] > start[size_t(id)]) occupied.push_back(id);
         }
-    loop(todo.size(), [&](size_t t) {
-      const int64_t id = todo[t];
+    loop(occupied.size(), [&](size_t t) {
+      const int64_t id = occupied[t];
       const int64_t x = id % dims[0], y = (id / dims[0]) % dims[1], z = id / (dims[0] * dims[1]);
       const size_t b0 = size_t(start[size_t(id)]), b1 = size_t(start[size_t(id) + 1]);
       for (size_t a = b0; a < b1; ++a)
