@@ -151,8 +151,8 @@ std::string settle_rounded_mesh(TriMesh& mesh, int& repairs, CoordinateRounding 
   // result is rounded and checked again.
   // Or it puts the apex exactly on the opposite edge: a flat triangle, which CGAL's
   // remove_degenerate_faces flips or collapses away (no new point, so the rounding after it
-  // moves nothing). Table 1's Buddha head lost one part in 5-8 seeds to it, each then cut
-  // with Nef (3.4-4.7 s of CSG instead of 0.65).
+  // moves nothing). On Table 1's Buddha head it hit one or two parts on 3 of seeds 1-24,
+  // each part then cut with Nef (3.4-4.7 s of CSG instead of about 0.7).
   for (int pass = 0; pass < 3; ++pass) {
     Result<TriMesh> repaired = make_error(ErrorCode::Internal, "no repair");
     if (defect == "self-intersecting") {
