@@ -55,9 +55,8 @@ TriMesh round_to_float(const TriMesh& mesh, CoordinateRounding round = nullptr);
 
 /// A rounded mesh made fit for its file: checked (part_mesh_defect), folds and flat faces
 /// the rounding made repaired locally (counted in `repairs`), rounded the same way and
-/// checked again; a
-/// clean mesh's vertices are then numbered by first use (renumber_by_first_use). The
-/// remaining defect, empty when clean.
+/// checked again; a clean mesh's vertices are then numbered by first use
+/// (renumber_by_first_use). The remaining defect, empty when clean.
 std::string settle_rounded_mesh(TriMesh& mesh, int& repairs, CoordinateRounding round = nullptr);
 
 /// `sliver_mm3`: a cut that falls apart into one piece and crumbs smaller than this (a thin
