@@ -65,6 +65,7 @@ add_library(interlock_core STATIC
   pipeline.cpp
   pipeline_geometry.cpp
   pipeline_parts.cpp
+  pipeline_write.cpp
   pipeline_report_json.cpp)
 target_include_directories(interlock_core PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(interlock_core PUBLIC Threads::Threads

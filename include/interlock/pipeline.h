@@ -155,6 +155,10 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
 /// part clean, within the build volume). Fails like run_pipeline.
 Status make_geometry(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done = {});
 
+/// Stage 13 on a result with geometry: the output folder (options.output_dir; nothing
+/// without one), written to a temporary folder and renamed into place; `done("write")`.
+Status write_outputs(PipelineResult& r, const PipelineOptions& options, const std::function<void(const char*)>& done);
+
 /// Whether a box of this size fits the build volume in some axis-aligned orientation
 /// (false without a build volume).
 bool fits_build_volume_whole(const Vec3& size, const std::array<double, 3>& build_volume_mm);
