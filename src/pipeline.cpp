@@ -190,8 +190,49 @@ Result<PipelineResult> run_pipeline(const PipelineOptions& given, const StageCal
 }
 
 namespace {
+
+/// The load's self-intersection test, run beside the deformation (run_pipeline_checked).
+struct SelfCheck {
+  bool deferred = false;
+  /// Set once the test ran: whether the mesh is free of self-intersections (false also when
+  /// the test itself failed).
+  std::optional<bool> clean;
+  std::promise<void> done;  // set by the saliency's job once the test ran (or was not needed)
+};
+
+Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, const StageCallback& on_stage, GridLog* log,
+                                            SelfCheck& self_check);
+
+// The load leaves its self-intersection test (CGAL's box tree, the Bunny's 30k faces 0.03 s
+// on two cores, the Buddha head's 63k 0.06 s) to a thread beside the deformation, where
+// the saliency alone leaves a core idle; the rest of the run waits for it only after the
+// deformation. A mesh that fails it is run again from the start with the test in the
+// load, which then repairs it or reports it exactly as it would have: the outputs, the
+// report and every error are the same as with the test in the load.
 Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
                                          GridLog* log) {
+  Stopwatch discarded;
+  if (options.self_check_beside) {
+    SelfCheck beside;
+    beside.deferred = true;
+    auto r = run_pipeline_checked(options, on_stage, log, beside);
+    if (!beside.clean || *beside.clean) return r;
+  }
+  const double spent = discarded.seconds();
+  SelfCheck in_load;
+  auto r = run_pipeline_checked(options, on_stage, log, in_load);
+  // The run that found the self-intersection late is part of the load's time.
+  if (r && options.self_check_beside)
+    for (StageTime& t : r.value().timings)
+      if (t.stage == "load") {
+        t.seconds += spent;
+        break;
+      }
+  return r;
+}
+
+Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, const StageCallback& on_stage, GridLog* log,
+                                            SelfCheck& self_check) {
   PipelineResult r;
   r.build_volume_mm = options.build_volume_mm;
   r.build_volume_source = options.build_volume_source;
@@ -206,8 +247,21 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
     if (Status st = check_output_folder(options.output_dir, options.force); !st) return st.error();
 
   // 1. Load and check the input (closed, oriented, no self-intersections; mm).
-  INTERLOCK_TRY(LoadedMesh loaded, load_mesh(options.input, options.load));
+  LoadOptions load = options.load;
+  load.defer_self_intersections = self_check.deferred;
+  INTERLOCK_TRY(LoadedMesh loaded, load_mesh(options.input, load));
   r.input = loaded.report;
+  // Found beside: run_pipeline_once runs the input again with the test in the load and
+  // drops this (never `r`, which the saliency's job may still read until it is joined).
+  const Error self_intersecting{ErrorCode::InvalidInput, r.input.path + ": self-intersections"};
+  // Before anything the run could report or write without the deformation: the test now.
+  auto check_now = [&]() -> bool {
+    if (!self_check.deferred || self_check.clean) return !self_check.clean || *self_check.clean;
+    auto pairs = self_intersecting_pairs(loaded.mesh, false);
+    self_check.clean = pairs && pairs.value() == 0;
+    if (*self_check.clean) r.input.defects.self_intersecting_pairs = 0;
+    return *self_check.clean;
+  };
   if (log) {
     const Vec3 s = r.input.bbox_mm.size();
     log->longest_mm = std::max({s.x, s.y, s.z});
@@ -222,6 +276,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
     if (!(longest >= kMinModelMm && longest <= kMaxModelMm)) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.3g", longest);
+      if (!check_now()) return self_intersecting;  // run again: the load reports it first
       return make_error(ErrorCode::InvalidInput,
                         r.input.path + ": the model is " + buf + " mm across after --unit and --scale; interlock works on " +
                             "models from 1 mm to 100 m (check --unit and --scale)");
@@ -240,6 +295,7 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   //     smallest part count is 1, and the run writes the checked model as its one part.
   if (options.auto_parts && !options.stop_before_extraction && !options.stop_before_csg &&
       fits_build_volume_whole(r.input.bbox_mm.size(), options.build_volume_mm)) {
+    if (!check_now()) return self_intersecting;
     r.input_mesh = loaded.mesh;
     if (Status st = make_whole_part(r, loaded.mesh, options); !st) return st.error();
     r.model = std::move(loaded.mesh);
@@ -251,17 +307,23 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
 
   // 2-3. Voxel size and placement with the fewest undesired partial voxels; K-subdivided
   //      ray parity and the local shape of every voxel.
-  INTERLOCK_TRY(GridChoice choice, choose_grid(loaded.mesh, options.grid));
+  auto choice_or = choose_grid(loaded.mesh, options.grid);
+  if (!choice_or && !check_now()) return self_intersecting;
+  if (!choice_or) return choice_or.error();
+  GridChoice choice = std::move(choice_or).value();
   r.grid = choice.spec;
   r.grid_trials = int(choice.trials.size());
   r.chosen_trial = choice.chosen_trial;
   r.before_deformation = count(choice.grid);
-  if (!options.stop_before_extraction && !options.stop_before_csg && !(options.solids.clearance_mm < 0.5 * r.grid.voxel_size))
+  if (!options.stop_before_extraction && !options.stop_before_csg && !(options.solids.clearance_mm < 0.5 * r.grid.voxel_size)) {
+    if (!check_now()) return self_intersecting;
     return make_error(ErrorCode::InvalidArgument,
                       "--clearance " + std::to_string(options.solids.clearance_mm) + " mm is not below half the voxel size (" +
                           std::to_string(r.grid.voxel_size) + " mm); use a smaller clearance, a lower --resolution or --scale");
+  }
   done("voxelize");
   if (!options.dump_dir.empty()) {
+    if (!check_now()) return self_intersecting;
     std::error_code ec;
     std::filesystem::create_directories(options.dump_dir, ec);
     if (ec) return make_error(ErrorCode::OutputFailure, "cannot create --dump-dir " + options.dump_dir + ": " + ec.message());
@@ -283,11 +345,22 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
   if (beside.max_threads == 0) beside.max_threads = std::max(1u, worker_count() - 1);
   SharedLoops saliency_loops;  // outlives the job: the future's destructor waits for it
   beside.loops = &saliency_loops;
-  std::future<MeshSaliency> saliency_job = std::async(std::launch::async, [&r, beside, &saliency_loops] {
+  // The load's self-intersection test first, when the load left it (run_pipeline_once).
+  std::future<void> self_checked = self_check.done.get_future();
+  std::future<MeshSaliency> saliency_job = std::async(std::launch::async, [&r, beside, &saliency_loops, &self_check] {
     struct Finish {
       SharedLoops& loops;
       ~Finish() { loops.finish(); }
     } finish{saliency_loops};
+    if (self_check.deferred && !self_check.clean) {
+      try {  // the deformation waits for done: set it on every path
+        auto pairs = self_intersecting_pairs(r.input_mesh, true);
+        self_check.clean = pairs && pairs.value() == 0;
+      } catch (...) {
+        self_check.clean = false;  // the run again meets it in the load
+      }
+    }
+    self_check.done.set_value();
     return compute_mesh_saliency(r.input_mesh, beside);
   });
   // CGAL's isotropic remeshing can fold a coarse input at a sharp crease (Table 1's
@@ -317,6 +390,9 @@ Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const S
     r.before_deformation = count(choice.grid);
     deformed_or = deform_on(TriMesh(r.input_mesh), choice.grid);
   }
+  self_checked.wait();
+  if (self_check.clean && !*self_check.clean) return self_intersecting;
+  if (self_check.deferred) r.input.defects.self_intersecting_pairs = 0;
   if (!deformed_or) return deformed_or.error();
   DeformedModel deformed = std::move(deformed_or.value());
   r.deformation = deformed.report;

@@ -37,6 +37,12 @@ struct LoadOptions {
   /// (and at most kMaxRepairFaces): a fold of a few triangles is a local accident worth
   /// mending; anything larger is a broken model that a repair would silently reshape.
   double max_repair_face_fraction = 0.005;
+  /// Leaves the self-intersection test to the caller (self_intersecting_pairs), who runs
+  /// it beside other work: a mesh is returned only when every other check passes, with
+  /// defects.self_intersecting_pairs -1 (not yet checked); any other defect is reported as
+  /// without this (the file is then checked again in full). The caller must treat a mesh
+  /// whose test finds pairs as one this option did not return: load it again without.
+  bool defer_self_intersections = false;
 };
 
 constexpr int64_t kMaxRepairFaces = 200;
@@ -96,6 +102,11 @@ struct LoadedMesh {
   MeshReport report;
 };
 Result<LoadedMesh> load_mesh(const std::string& path, const LoadOptions& options);
+
+/// The test LoadOptions::defer_self_intersections leaves out: the face pairs of `mesh` that
+/// intersect (0 for a mesh without self-intersections); `one_thread` keeps it on the calling
+/// thread (beside other work), else large meshes are checked in two halves side by side.
+Result<int64_t> self_intersecting_pairs(const TriMesh& mesh, bool one_thread);
 
 /// Validates a soup as check_mesh_file does after reading it: converts units, welds by
 /// position when asked, checks, repairs. `name` starts every message. Exposed so tests can

@@ -63,6 +63,10 @@ struct PipelineOptions {
   bool stop_before_extraction = false;  ///< voxelize and analyse only (tests, benchmarks)
   bool stop_before_csg = false;         ///< parts only, no geometry (tests of the voxel stages)
   std::string dump_dir;  ///< when set, voxel classification and meshes are written there
+  /// The load's self-intersection test on a thread beside the deformation, the input run
+  /// again with it in the load when it finds one (the same outputs, report and errors;
+  /// false: in the load, as `interlock --check` does it).
+  bool self_check_beside = true;
 };
 
 struct StageTime {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include "cgal/surface_ops.h"
@@ -224,7 +225,8 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
 
   // Self-intersections first: the nesting test that orients components assumes disjoint
   // surfaces, and a fold repaired here may change nothing else.
-  auto si = cgal::find_self_intersections(mesh);
+  auto si = options.defer_self_intersections ? Result<cgal::SelfIntersections>(cgal::SelfIntersections{})
+                                              : cgal::find_self_intersections(mesh);
   if (!si) {
     check.error = si.error();
     r.verdict = si.error().message;
@@ -286,6 +288,7 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     return fail(std::move(check), name);
   }
 
+  if (options.defer_self_intersections) d.self_intersecting_pairs = -1;  // the caller's test
   r.valid = true;
   r.verdict = "ok";
   check.mesh = std::move(mesh);
@@ -312,8 +315,22 @@ MeshCheck check_mesh_file(const std::string& path, const LoadOptions& options) {
 
 Result<LoadedMesh> load_mesh(const std::string& path, const LoadOptions& options) {
   MeshCheck check = check_mesh_file(path, options);
+  if (check.error && options.defer_self_intersections) {
+    // Reported as the full check reports it: a self-intersection found first, or the
+    // repair it leads to, would change what comes after.
+    LoadOptions full = options;
+    full.defer_self_intersections = false;
+    check = check_mesh_file(path, full);
+  }
   if (check.error) return *check.error;
   return LoadedMesh{std::move(*check.mesh), std::move(check.report)};
+}
+
+Result<int64_t> self_intersecting_pairs(const TriMesh& mesh, bool one_thread) {
+  auto si = one_thread ? cgal::find_self_intersections(mesh, std::numeric_limits<size_t>::max())
+                       : cgal::find_self_intersections(mesh);
+  if (!si) return si.error();
+  return si.value().pairs;
 }
 
 }  // namespace interlock
