@@ -251,6 +251,7 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
   load.defer_self_intersections = self_check.deferred;
   INTERLOCK_TRY(LoadedMesh loaded, load_mesh(options.input, load));
   r.input = loaded.report;
+  if (r.input.defects.self_intersecting_pairs >= 0) self_check.deferred = false;  // a large mesh: tested in the load
   // Found beside: run_pipeline_once runs the input again with the test in the load and
   // drops this (never `r`, which the saliency's job may still read until it is joined).
   const Error self_intersecting{ErrorCode::InvalidInput, r.input.path + ": self-intersections"};

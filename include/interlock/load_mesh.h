@@ -26,6 +26,13 @@ double millimetres_per(LengthUnit unit);
 const char* unit_name(LengthUnit unit);
 std::optional<LengthUnit> parse_unit(const std::string& text);
 
+/// From this many faces on, LoadOptions::defer_self_intersections leaves the test in the
+/// load: on one core it takes longer than the deformation leaves idle beside the saliency (the
+/// 1M-triangle Buddha head: 3.5 s beside a 4.6 s deformation; the run waited for it and
+/// took up to 1.6 s longer than with the test in the load in two halves); Table 1's models
+/// have 900-63,000.
+constexpr size_t kDeferSelfIntersectionsBelow = 100000;
+
 struct LoadOptions {
   LengthUnit unit = LengthUnit::Millimetre;  ///< the unit the file's coordinates are in
   double scale = 1.0;                        ///< extra uniform factor applied after the unit
@@ -38,11 +45,13 @@ struct LoadOptions {
   /// mending; anything larger is a broken model that a repair would silently reshape.
   double max_repair_face_fraction = 0.005;
   /// Leaves the self-intersection test to the caller (self_intersecting_pairs), who runs
-  /// it beside other work: a mesh is returned only when every other check passes, with
+  /// it beside other work (below defer_below_faces faces; larger meshes are tested here as
+  /// without it): a mesh is returned only when every other check passes, with
   /// defects.self_intersecting_pairs -1 (not yet checked); any other defect is reported as
   /// without this (the file is then checked again in full). The caller must treat a mesh
   /// whose test finds pairs as one this option did not return: load it again without.
   bool defer_self_intersections = false;
+  size_t defer_below_faces = kDeferSelfIntersectionsBelow;
 };
 
 constexpr int64_t kMaxRepairFaces = 200;

@@ -225,8 +225,8 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
 
   // Self-intersections first: the nesting test that orients components assumes disjoint
   // surfaces, and a fold repaired here may change nothing else.
-  auto si = options.defer_self_intersections ? Result<cgal::SelfIntersections>(cgal::SelfIntersections{})
-                                              : cgal::find_self_intersections(mesh);
+  const bool defer = options.defer_self_intersections && mesh.triangles.size() < options.defer_below_faces;
+  auto si = defer ? Result<cgal::SelfIntersections>(cgal::SelfIntersections{}) : cgal::find_self_intersections(mesh);
   if (!si) {
     check.error = si.error();
     r.verdict = si.error().message;
@@ -288,7 +288,7 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     return fail(std::move(check), name);
   }
 
-  if (options.defer_self_intersections) d.self_intersecting_pairs = -1;  // the caller's test
+  if (defer) d.self_intersecting_pairs = -1;  // the caller's test
   r.valid = true;
   r.verdict = "ok";
   check.mesh = std::move(mesh);

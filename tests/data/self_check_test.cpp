@@ -107,5 +107,36 @@ TEST(SelfCheckBeside, AnUnrepairableInputGivesTheErrorOfTheTestInTheLoad) {
   }
 }
 
+// From LoadOptions::defer_below_faces faces on the test stays in the load (the 1M-triangle
+// Buddha head's would outlast its deformation): the load then reports what it finds, and
+// a run with the test beside ends in the load's error.
+TEST(SelfCheckBeside, ALargeMeshIsTestedInTheLoad) {
+  test::TempDir tmp;
+  const std::string poke = tmp.file("poke.obj"), cube = tmp.file("cube.obj");
+  test::write_obj(poke, test::append(test::make_box({0, 0, 0}, {10, 10, 10}), test::make_box({8, 3, 3}, {12, 6, 6})));
+  test::write_obj(cube, test::make_box({0, 0, 0}, {10, 10, 10}));
+  LoadOptions o;
+  o.defer_self_intersections = true;
+  o.defer_below_faces = 12;  // the cube's 12 faces and the poking bar's 24 count as large
+  auto clean = load_mesh(cube, o);
+  ASSERT_TRUE(clean) << clean.error().message;
+  EXPECT_EQ(clean.value().report.defects.self_intersecting_pairs, 0);  // tested, not -1
+  auto broken = load_mesh(poke, o);
+  ASSERT_FALSE(broken);
+  EXPECT_NE(broken.error().message.find("poke.obj: self-intersections: "), std::string::npos) << broken.error().message;
+  o.defer_below_faces = 13;
+  auto deferred = load_mesh(cube, o);
+  ASSERT_TRUE(deferred);
+  EXPECT_EQ(deferred.value().report.defects.self_intersecting_pairs, -1);
+  PipelineOptions p;
+  p.input = poke;
+  p.load.defer_below_faces = 12;
+  p.grid.resolution = 8;
+  p.extraction.parts = 3;
+  auto run = run_pipeline(p);
+  ASSERT_FALSE(run);
+  EXPECT_EQ(run.error().message, broken.error().message);
+}
+
 }  // namespace
 }  // namespace interlock
