@@ -100,6 +100,8 @@ struct MeshCheck {
   MeshReport report;
   std::optional<TriMesh> mesh;  ///< set when the input is valid
   std::optional<Error> error;   ///< set when it is not
+  /// LoadOptions::defer_self_intersections left the test out: every check before it passed.
+  bool self_intersections_deferred = false;
 };
 
 /// Loads and checks; always returns a report, even for unreadable files.

@@ -226,6 +226,7 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
   // Self-intersections first: the nesting test that orients components assumes disjoint
   // surfaces, and a fold repaired here may change nothing else.
   const bool defer = options.defer_self_intersections && mesh.triangles.size() < options.defer_below_faces;
+  check.self_intersections_deferred = defer;
   auto si = defer ? Result<cgal::SelfIntersections>(cgal::SelfIntersections{}) : cgal::find_self_intersections(mesh);
   if (!si) {
     check.error = si.error();
@@ -315,9 +316,10 @@ MeshCheck check_mesh_file(const std::string& path, const LoadOptions& options) {
 
 Result<LoadedMesh> load_mesh(const std::string& path, const LoadOptions& options) {
   MeshCheck check = check_mesh_file(path, options);
-  if (check.error && options.defer_self_intersections) {
-    // Reported as the full check reports it: a self-intersection found first, or the
-    // repair it leads to, would change what comes after.
+  if (check.error && check.self_intersections_deferred) {
+    // A check after the test failed: reported as the full check reports it (a
+    // self-intersection found first, or the repair it leads to, would change what comes
+    // after). A defect found before the test is the full check's already.
     LoadOptions full = options;
     full.defer_self_intersections = false;
     check = check_mesh_file(path, full);

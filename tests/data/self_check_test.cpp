@@ -128,6 +128,15 @@ TEST(SelfCheckBeside, ALargeMeshIsTestedInTheLoad) {
   auto deferred = load_mesh(cube, o);
   ASSERT_TRUE(deferred);
   EXPECT_EQ(deferred.value().report.defects.self_intersecting_pairs, -1);
+  // Only a check after the test left out sends load_mesh to check the file again in full:
+  // a defect found before it (an open box) is the full check's error already.
+  o.defer_below_faces = kDeferSelfIntersectionsBelow;
+  const std::string open_box = tmp.file("open.obj");
+  RawMesh open = test::make_box({0, 0, 0}, {10, 10, 10});
+  open.triangles.pop_back();
+  test::write_obj(open_box, open);
+  EXPECT_FALSE(check_mesh_file(open_box, o).self_intersections_deferred);
+  EXPECT_TRUE(check_mesh_file(poke, o).self_intersections_deferred);
   PipelineOptions p;
   p.input = poke;
   p.load.defer_below_faces = 12;
