@@ -9,10 +9,14 @@
 // With --search, only the part search's counted seconds per seed (search_clock.h: the same
 // on every machine), summed over the seeds that found parts: the measure to compare changes
 // to the search by, free of the machine's noise.
+// With --per-seed, one line per seed instead of the row: the round whose set of parts was
+// kept, the counted search seconds, the stages that decide the row (deformation, search,
+// CSG), the other stages over the CSG and the total: where a row's medians come from (a
+// model whose first sets attach at once beside one that needs the reach round).
 // With --volume R, the cube's side is R x 200 mm instead of the paper's length ratio (the
 // row's name says so): a looser volume trades length ratio for search time, which issue 8
 // allows on two of the six models.
-//   interlock_paper_table1 INDEX [SEEDS] [--nef | --search] [--volume R]
+//   interlock_paper_table1 INDEX [SEEDS] [--nef | --search | --per-seed] [--volume R]
 //   (INDEX 0..5; --header for the header)
 #include <algorithm>
 #include <cmath>
@@ -61,11 +65,12 @@ int main(int argc, char** argv) {
   }
   const int index = argc > 1 ? std::atoi(argv[1]) : 0;
   const int seeds = argc > 2 ? std::atoi(argv[2]) : 3;
-  bool nef = false, search = false;
+  bool nef = false, search = false, per_seed_lines = false;
   double volume_ratio = 0;  // 0: the paper's length ratio
   for (int i = 3; i < argc; ++i) {
     if (std::strcmp(argv[i], "--nef") == 0) nef = true;
     if (std::strcmp(argv[i], "--search") == 0) search = true;
+    if (std::strcmp(argv[i], "--per-seed") == 0) per_seed_lines = true;
     if (std::strcmp(argv[i], "--volume") == 0 && i + 1 < argc) volume_ratio = std::atof(argv[++i]);
   }
   const std::string dir = bench::models_dir();
@@ -106,13 +111,29 @@ int main(int argc, char** argv) {
       if (found) counted.push_back(clock.seconds());
       continue;
     }
-    if (!found) continue;
+    if (!found) {
+      if (per_seed_lines) std::printf("%-13s seed %2d  no parts: %s\n", name.c_str(), seed, r ? "not verified" : r.error().message.c_str());
+      continue;
+    }
     ++ok;
     double sum = 0, csg = 0;
+    std::map<std::string, double> of_seed;
     for (const StageTime& t : r.value().timings) {
       stage[t.stage].push_back(t.seconds);
+      of_seed[t.stage] += t.seconds;
       sum += t.seconds;
       if (t.stage == "csg") csg += t.seconds;
+    }
+    if (per_seed_lines) {
+      const PipelineResult::SearchRound round = r.value().search_round;
+      std::printf("%-13s seed %2d  %-10s counted %6.2f s  deform %6.3f  extract+attach %6.3f  csg %6.3f  other/csg %5.2f  total %6.3f\n",
+                  name.c_str(), seed,
+                  round == PipelineResult::SearchRound::FirstSet ? "first sets"
+                  : round == PipelineResult::SearchRound::Reach  ? "reach"
+                                                                 : "margin",
+                  r.value().search_counted_s, of_seed["deform"], of_seed["extract+attach"], csg,
+                  csg > 0 ? (sum - csg) / csg : 0.0, sum);
+      continue;
     }
     total.push_back(sum);
     if (csg > 0) other_over_csg.push_back((sum - csg) / csg);
@@ -137,6 +158,7 @@ int main(int argc, char** argv) {
         if (!*cut) std::fprintf(stderr, "%s: the Nef comparison's cut failed: %s\n", m.name, cut->error().message.c_str());
     }
   }
+  if (per_seed_lines) return 0;
   if (search) {
     double sum = 0;
     for (double c : counted) sum += c;
