@@ -108,8 +108,9 @@ TEST(SelfCheckBeside, AnUnrepairableInputGivesTheErrorOfTheTestInTheLoad) {
 }
 
 // From LoadOptions::defer_below_faces faces on the test stays in the load (the 1M-triangle
-// Buddha head's would outlast its deformation): the load then reports what it finds, and
-// a run with the test beside ends in the load's error.
+// Buddha head's would outlast its deformation): the load then reports what it finds. (What
+// a run does with the load's error is the test above's; whether the pipeline skips the test
+// beside for such a mesh shows only in its time, `scripts/bench million`.)
 TEST(SelfCheckBeside, ALargeMeshIsTestedInTheLoad) {
   test::TempDir tmp;
   const std::string poke = tmp.file("poke.obj"), cube = tmp.file("cube.obj");
@@ -137,14 +138,6 @@ TEST(SelfCheckBeside, ALargeMeshIsTestedInTheLoad) {
   test::write_obj(open_box, open);
   EXPECT_FALSE(check_mesh_file(open_box, o).self_intersections_deferred);
   EXPECT_TRUE(check_mesh_file(poke, o).self_intersections_deferred);
-  PipelineOptions p;
-  p.input = poke;
-  p.load.defer_below_faces = 12;
-  p.grid.resolution = 8;
-  p.extraction.parts = 3;
-  auto run = run_pipeline(p);
-  ASSERT_FALSE(run);
-  EXPECT_EQ(run.error().message, broken.error().message);
 }
 
 }  // namespace
