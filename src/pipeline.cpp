@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "detail/voxel_components.h"
+#include "interlock/format_mm.h"
 #include "interlock/output_folder.h"
 #include "interlock/parallel.h"
 #include "interlock/timer.h"
@@ -319,8 +320,8 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
   if (!options.stop_before_extraction && !options.stop_before_csg && !(options.solids.clearance_mm < 0.5 * r.grid.voxel_size)) {
     if (!check_now()) return self_intersecting;
     return make_error(ErrorCode::InvalidArgument,
-                      "--clearance " + std::to_string(options.solids.clearance_mm) + " mm is not below half the voxel size (" +
-                          std::to_string(r.grid.voxel_size) + " mm); use a smaller clearance, a lower --resolution or --scale");
+                      "--clearance " + format_mm(options.solids.clearance_mm) + " mm is not below half the voxel size (" +
+                          format_mm(r.grid.voxel_size) + " mm); use a smaller clearance, a lower --resolution or --scale");
   }
   done("voxelize");
   if (!options.dump_dir.empty()) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "interlock/format_mm.h"
 #include "interlock/parallel.h"
 #include "interlock/pipeline.h"
 
@@ -29,9 +30,9 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
   // 11. Clearance (paper step 4): half of it off every voxel face shared with another part,
   //     none on the outer surface; the voxel solids reach past the surface elsewhere.
   if (c > kClearanceWarnFraction * h)
-    r.warnings.push_back("the clearance (" + std::to_string(c) + " mm) is more than " +
+    r.warnings.push_back("the clearance (" + format_mm(c) + " mm) is more than " +
                          std::to_string(int(kClearanceWarnFraction * 100)) + "% of the voxel size (" +
-                         std::to_string(h) + " mm): parts lose much volume at their seams");
+                         format_mm(h) + " mm): parts lose much volume at their seams");
   INTERLOCK_TRY(std::vector<PartSolid> solids, build_part_solids(r.grid, layout, options.solids));
   r.mating_faces = 0;
   for (CellIndex cell = 0; cell < CellIndex(layout.labels.size()); ++cell)
@@ -54,13 +55,13 @@ Status make_geometry(PipelineResult& r, const PipelineOptions& options, const st
                          " float32-rounding folds or flat faces in the cut faces were repaired locally " +
                          "(CGAL remove_self_intersections, remove_degenerate_faces)");
   if (r.cut.slivers > 0)
-    r.warnings.push_back("dropped " + std::to_string(r.cut.slivers) + " loose crumbs of the model at the seams (" +
-                         std::to_string(r.cut.sliver_volume_mm3) + " mm^3 in all)");
+    r.warnings.push_back("dropped " + std::to_string(r.cut.slivers) + (r.cut.slivers == 1 ? " loose crumb" : " loose crumbs") +
+                         " of the model at the seams (" + format_mm(r.cut.sliver_volume_mm3) + " mm^3 in all)");
   if (Status st = place_parts_for_print(r, options); !st) return st;
   const double loss = r.cut.model_volume_mm3 - r.cut.parts_volume_mm3;
   if (c == 0 && std::abs(loss) > 1e-4 * r.cut.model_volume_mm3)
     r.warnings.push_back("the parts' volumes differ from the model's by " +
-                         std::to_string(100 * loss / r.cut.model_volume_mm3) + "% without clearance");
+                         format_mm(100 * loss / r.cut.model_volume_mm3) + "% without clearance");
   if (r.cut.fallbacks > 0)
     r.warnings.push_back(std::to_string(r.cut.fallbacks) + " parts needed a slower CSG method (epeck or nef)");
   r.has_geometry = true;

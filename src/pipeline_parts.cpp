@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "detail/voxel_components.h"
+#include "interlock/format_mm.h"
 #include "interlock/pipeline.h"
 
 namespace interlock {
@@ -322,9 +323,10 @@ Result<std::array<int, 3>> build_volume_in_voxels(const std::array<double, 3>& m
     v[size_t(a)] = int(std::floor(mm[size_t(a)] / voxel_size + 1e-9)) - margin;
     if (v[size_t(a)] < 1)
       return make_error(ErrorCode::InvalidArgument,
-                        "the build volume is too small for the voxel size: " + std::to_string(mm[size_t(a)]) +
-                            " mm holds fewer than " + std::to_string(margin + 1) + " voxels of " +
-                            std::to_string(voxel_size) + " mm; use a larger --resolution");
+                        "the build volume is too small for the voxel size: " + format_mm(mm[size_t(a)]) +
+                            (margin == 0 ? " mm holds not one voxel of "
+                                         : " mm holds fewer than " + std::to_string(margin + 1) + " voxels of ") +
+                            format_mm(voxel_size) + " mm; use a larger --resolution or a smaller --voxel-size");
   }
   return v;
 }

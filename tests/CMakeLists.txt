@@ -38,6 +38,7 @@ add_executable(interlock_unit_tests
   unit/output_test.cpp
   unit/csg_near_test.cpp
   unit/parallel_test.cpp
+  unit/format_mm_test.cpp
   unit/remesh_test.cpp)
 target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support interlock_cgal interlock_io GTest::gtest_main)
 interlock_target_flags(interlock_unit_tests)

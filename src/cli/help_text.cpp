@@ -100,8 +100,8 @@ OPTIONS
         2000000 (about 126 voxels per side).
 
     --seed N
-        Seed of every random choice. Same input, options and seed give the same output.
-        Default: 1.
+        Seed of every random choice, a whole number from 0 to 18446744073709551615
+        (2^64 - 1). Same input, options and seed give the same output. Default: 1.
 
     --tiny-volume F
         A partial voxel whose local shape fills less than this fraction is "tiny".

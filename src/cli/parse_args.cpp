@@ -2,8 +2,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
+
+#include "interlock/format_mm.h"
 
 namespace interlock::cli {
 namespace {
@@ -19,6 +24,7 @@ struct Parser {
   std::string printer;
   double margin = kDefaultMarginMm;
   std::string csg = "auto";
+  std::string seed;  // read by parse_seed: CLI11 wraps "-5" and clamps 2^64 silently
 
   Parser() {
     app.set_help_flag();  // our own --help text, see help_text.cpp
@@ -38,7 +44,7 @@ struct Parser {
     app.add_option("--subsamples", p.grid.subsamples_per_axis);
     app.add_option("--size-trials", p.grid.size_trials);
     app.add_option("--max-voxels", p.grid.max_voxels);
-    app.add_option("--seed", p.grid.seed);
+    app.add_option("--seed", seed);
     app.add_option("--tiny-volume", p.grid.sample.tiny_volume);
     app.add_option("--internal-min-volume", p.classify.internal_min_volume);
     app.add_option("--tiny-contact", p.classify.tiny_contact);
@@ -81,6 +87,17 @@ std::optional<std::array<double, 3>> parse_build_volume(const std::string& text)
   return v;
 }
 
+/// A seed as typed: decimal digits only, 0 to 2^64 - 1.
+std::optional<uint64_t> parse_seed(const std::string& text) {
+  if (text.empty() || text.size() > 20) return std::nullopt;
+  for (char c : text)
+    if (c < '0' || c > '9') return std::nullopt;
+  uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
 std::vector<std::string> long_option_names() {
   Parser p;
   std::vector<std::string> names;
@@ -96,6 +113,11 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
     p.app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     std::string what = e.what();
+    // CLI11's "Could not convert: --parts = 99999999999" as our messages read.
+    const std::string prefix = "Could not convert: ";
+    if (const size_t eq = what.find(" = "); what.rfind(prefix, 0) == 0 && eq != std::string::npos)
+      what = what.substr(prefix.size(), eq - prefix.size()) + ": '" + what.substr(eq + 3) +
+             "' is not a value it takes (see --help)";
     return make_error(ErrorCode::InvalidArgument, what);
   }
   CliOptions opts = p.opts;
@@ -111,6 +133,11 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   PipelineOptions& po = opts.pipeline;
   po.load.unit = *unit;
   auto bad = [](const std::string& what) { return make_error(ErrorCode::InvalidArgument, what); };
+  if (p.app.count("--seed")) {
+    const auto seed = parse_seed(p.seed);
+    if (!seed) return bad("--seed must be a whole number from 0 to 18446744073709551615 (got '" + p.seed + "')");
+    po.grid.seed = *seed;
+  }
   if (!std::isfinite(po.load.scale) || po.load.scale <= 0) return bad("--scale must be a positive finite number");
   if (!std::isfinite(po.load.fit_longest_mm) || po.load.fit_longest_mm < 0)
     return bad("--longest must be a positive number of mm");
@@ -158,8 +185,8 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
     for (int a = 0; a < 3; ++a) {
       po.build_volume_mm[size_t(a)] = src.printer_mm[size_t(a)] - 2 * src.margin_mm;
       if (po.build_volume_mm[size_t(a)] <= 0)
-        return bad("--margin " + std::to_string(src.margin_mm) + " mm on each side leaves no room in the build volume (" +
-                   std::to_string(src.printer_mm[size_t(a)]) + " mm along one axis)");
+        return bad("--margin " + format_mm(src.margin_mm) + " mm on each side leaves no room in the build volume (" +
+                   format_mm(src.printer_mm[size_t(a)]) + " mm along one axis)");
     }
   }
   if (!std::isfinite(po.solids.clearance_mm) || po.solids.clearance_mm < 0)

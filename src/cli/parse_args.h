@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ Result<CliOptions> parse_args(int argc, const char* const* argv);
 
 /// "250x210x220" (mm, positive) or nothing.
 std::optional<std::array<double, 3>> parse_build_volume(const std::string& text);
+
+/// "12345" (decimal digits, 0 to 2^64 - 1) or nothing: no sign, no wrap, no clamping.
+std::optional<uint64_t> parse_seed(const std::string& text);
 
 /// The man-page style text printed by --help.
 const char* help_text();

@@ -6,6 +6,7 @@
 
 #include "interlock/assembly_file.h"
 #include "interlock/cut_parts.h"
+#include "interlock/format_mm.h"
 #include "interlock/load_mesh.h"
 #include "interlock/verify_interlocking.h"
 #include "io/three_mf.h"
@@ -47,9 +48,8 @@ int run_verify(const std::string& dir, bool json, std::ostream& out, std::ostrea
       } else if (!fits_build_volume(box, a.build_volume_mm, -1e-4)) {
         const Vec3 e = part.report.bbox_mm.size();
         report.ok = false;
-        report.failures.push_back({"build_volume", a.part_files[k] + " measures " + std::to_string(e.x) + " x " +
-                                                       std::to_string(e.y) + " x " + std::to_string(e.z) +
-                                                       " mm, more than the build volume",
+        report.failures.push_back({"build_volume", a.part_files[k] + " measures " + format_size(e) + " mm, more than the build volume (" +
+                                                       format_size(a.build_volume_mm) + " mm)",
                                    {int(k) + 1}, -1, {}});
       }
     }
@@ -78,12 +78,12 @@ int run_verify(const std::string& dir, bool json, std::ostream& out, std::ostrea
         Box3 b = bounding_box(o.mesh.vertices);
         b.min = b.min + o.translation;
         b.max = b.max + o.translation;
-        if (std::abs(b.min.z) > 1e-3) fail(o.name + " in parts.3mf does not rest on the plate (z from " + std::to_string(b.min.z) + ")");
+        if (std::abs(b.min.z) > 1e-3) fail(o.name + " in parts.3mf does not rest on the plate (z from " + format_mm(b.min.z) + " mm)");
         const Vec3 e = b.size();
         if (a.build_volume_mm[0] > 0 && (e.x > a.build_volume_mm[0] + 1e-3 || e.y > a.build_volume_mm[1] + 1e-3 ||
                                          e.z > a.build_volume_mm[2] + 1e-3))
-          fail(o.name + " in parts.3mf measures " + std::to_string(e.x) + " x " + std::to_string(e.y) + " x " +
-               std::to_string(e.z) + " mm as placed, more than the build volume");
+          fail(o.name + " in parts.3mf measures " + format_size(e) + " mm as placed, more than the build volume (" +
+               format_size(a.build_volume_mm) + " mm)");
         for (size_t j = 0; j < placed.size(); ++j)
           if (b.min.x < placed[j].max.x && placed[j].min.x < b.max.x && b.min.y < placed[j].max.y && placed[j].min.y < b.max.y)
             fail(o.name + " overlaps " + objects.value()[j].name + " in parts.3mf");

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "detail/box_union_mesh.h"
+#include "interlock/format_mm.h"
 #include "interlock/parallel.h"
 
 namespace interlock {
@@ -50,9 +51,9 @@ Result<std::vector<PartSolid>> build_part_solids(const GridSpec& grid, const Par
                                                  const SolidOptions& options) {
   const double h = grid.voxel_size, c = options.clearance_mm;
   if (!std::isfinite(c) || c < 0 || c >= 0.5 * h)
-    return make_error(ErrorCode::InvalidArgument, "the clearance (" + std::to_string(c) +
+    return make_error(ErrorCode::InvalidArgument, "the clearance (" + format_mm(c) +
                                                       " mm) must be at least 0 and below half the voxel size (" +
-                                                      std::to_string(h) + " mm)");
+                                                      format_mm(h) + " mm)");
   const double g = 0.5 * c;
   const auto& dims = layout.dims;
   auto label = [&](int x, int y, int z) -> PartId {

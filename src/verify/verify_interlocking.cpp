@@ -5,6 +5,8 @@
 #include <functional>
 #include <string>
 
+#include "interlock/format_mm.h"
+
 namespace interlock {
 
 const char* direction_name(int d) {
@@ -208,8 +210,8 @@ VerifyReport verify_interlocking(const PartLayout& layout, const VerifyOptions& 
       if (!fits_build_volume(part_box[size_t(k)], options.build_volume_mm)) {
         const Vec3 e = part_box[size_t(k)].hi - part_box[size_t(k)].lo;
         fail({"build_volume",
-              "part " + std::to_string(k) + "'s material spans " + std::to_string(e.x) + " x " + std::to_string(e.y) +
-                  " x " + std::to_string(e.z) + " mm, more than the build volume",
+              "part " + std::to_string(k) + "'s material spans " + format_size(e) + " mm, more than the build volume (" +
+                  format_size(options.build_volume_mm) + " mm)",
               {k}, -1, {}});
       }
   } else if (options.build_volume[0] > 0) {

@@ -147,7 +147,16 @@ TEST(Cli, PrinterPresetsMarginAndTheDefaultBuildVolume) {
   EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
   r = run_interlock({d.file("t.stl"), "--build-volume", "9x100x100"});  // 5 mm each side of 9 mm
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("leaves no room"), std::string::npos) << r.err;
+  // Lengths in messages read as typed ("5 mm", not "5.000000 mm").
+  EXPECT_NE(r.err.find("--margin 5 mm on each side leaves no room in the build volume (9 mm along one axis)"),
+            std::string::npos)
+      << r.err;
+  // 13 mm less 5 mm each side holds no voxel of the 104 mm torus at 16 voxels (6.6 mm).
+  r = run_interlock({d.file("t.stl"), "--resolution", "16", "--parts", "4", "--build-volume", "300x300x13"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the build volume is too small for the voxel size: 3 mm holds not one voxel of 6."), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("; use a larger --resolution or a smaller --voxel-size"), std::string::npos) << r.err;
   // No printer option: a 180 mm cube less 5 mm each side; the 208 mm torus must be cut so
   // that every part fits 170 mm, and the report says where the volume came from.
   r = run_interlock({d.file("t.stl"), "--scale", "2", "--resolution", "16", "--parts", "6", "-o", d.file("out")});
@@ -312,6 +321,26 @@ TEST(Cli, PartOptionsAreChecked) {
   }
 }
 
+TEST(Cli, SeedsAreWholeNumbersAsTyped) {
+  // CLI11 alone read "-5" as 2^64 - 5 and anything over 2^64 - 1 as 2^64 - 1: two seeds
+  // typed differently gave the same parts without a word.
+  EXPECT_EQ(cli::parse_seed("0"), 0u);
+  EXPECT_EQ(cli::parse_seed("3"), 3u);
+  EXPECT_EQ(cli::parse_seed("18446744073709551615"), 18446744073709551615ull);
+  for (const char* bad : {"", "-5", "+5", "18446744073709551616", "99999999999999999999999", "1.5", "1e3", "0x10", " 7"})
+    EXPECT_FALSE(cli::parse_seed(bad).has_value()) << bad;
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  test::CommandResult r = run_interlock({d.file("t.stl"), "--seed", "-5"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--seed must be a whole number from 0 to 18446744073709551615 (got '-5')"), std::string::npos) << r.err;
+  r = run_interlock({d.file("t.stl"), "--parts", "99999999999"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--parts: '99999999999' is not a value it takes (see --help)"), std::string::npos) << r.err;
+  r = run_interlock({d.file("t.stl"), "--check", "--json", "--seed", "18446744073709551615"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST(Cli, OutputFolderIsWrittenWholeOrNotAtAll) {
   test::TempDir d;
   test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
@@ -366,11 +395,11 @@ TEST(Cli, GeometryOptionsAreChecked) {
   // A 104 mm torus at 16 voxels: h = 6.5 mm; a 4 mm clearance is more than half of it.
   r = run_interlock({d.file("t.stl"), "--resolution", "16", "--parts", "4", "--clearance", "4"});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("half the voxel size"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--clearance 4 mm is not below half the voxel size ("), std::string::npos) << r.err;
   // 1 mm is allowed but warned about (over 10% of a voxel).
   r = run_interlock({d.file("t.stl"), "--resolution", "16", "--parts", "4", "--clearance", "1"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("clearance"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the clearance (1 mm) is more than 10% of the voxel size ("), std::string::npos) << r.err;
 }
 
 TEST(Cli, NoSolutionExitsWith3AndAHint) {
@@ -472,7 +501,9 @@ TEST(CliVerify, ATamperedLayoutFailsWith3) {
   for (const std::string& f : a.part_files) test::write_binary_stl(d.file("small/" + f), test::make_box({0, 0, 0}, {30, 30, 30}));
   r = run_interlock({"verify", d.file("small")});
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("build_volume: part_01.stl measures 30"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("build_volume: part_01.stl measures 30 x 30 x 30 mm, more than the build volume (20 x 20 x 20 mm)"),
+            std::string::npos)
+      << r.err;
   write_folder(d.file("junk_part"), a);  // "solid endsolid": no triangles
   r = run_interlock({"verify", d.file("junk_part")});
   EXPECT_EQ(r.exit_code, 3);
