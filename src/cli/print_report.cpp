@@ -108,7 +108,7 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
     for (PartId l : layout.labels) ++size[size_t(l)];
     out << "parts        " << layout.part_count << " interlocking parts (" << (r.verification.ok ? "verified" : "NOT verified")
         << "), largest/smallest " << fixed(size_ratio(layout)) << "; " << r.attach.attached
-        << " boundary voxels attached in " << r.attach.passes << " passes"
+        << " boundary voxels attached in " << r.attach.passes << (r.attach.passes == 1 ? " pass" : " passes")
         << (r.attach.room_made > 0 ? " (" + std::to_string(r.attach.room_made) + " where a neighbouring part made room)" : std::string())
         << (r.attach_tries > 1 ? " (parts made " + std::to_string(r.attach_tries) + " times)" : std::string()) << "\n";
     out << "seams        saliency score " << fixed(r.seams.score_before) << " -> " << fixed(r.seams.score_after) << " ("
@@ -145,8 +145,9 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
       out << ++step << ". " << st.text << "\n";
     }
     if (r.written)
-      out << "written      " << r.part_files.size() << (r.part_files.size() == 1 ? " part" : " parts") << " (part_NN.stl assembled, print/part_NN.stl turned for "
-          << "printing) and assembly.json in " << r.output_dir << "\n";
+      out << "written      " << r.part_files.size() << (r.part_files.size() == 1 ? " part" : " parts")
+          << " (part_NN.stl assembled, print/part_NN.stl turned for printing), parts.3mf, assembly.glb, preview.png"
+          << " and assembly.json in " << r.output_dir << "\n";
     else out << "written      nothing (no -o DIR given)\n";
   }
   out << "time        ";

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "cli/parse_args.h"
 #include "interlock/assembly_file.h"
@@ -164,6 +165,14 @@ TEST(Cli, PrinterPresetsMarginAndTheDefaultBuildVolume) {
   EXPECT_NE(r.out.find("build volume 170.0 x 170.0 x 170.0 mm per part (the default, no --printer given"),
             std::string::npos)
       << r.out;
+  // The summary names every file the folder got, and counts in the singular when it is one.
+  EXPECT_NE(r.out.find("written      6 parts (part_NN.stl assembled, print/part_NN.stl turned for printing), parts.3mf, "
+                       "assembly.glb, preview.png and assembly.json in " + d.file("out")),
+            std::string::npos)
+      << r.out;
+  for (const char* f : {"parts.3mf", "assembly.glb", "preview.png", "assembly.json", "print/part_06.stl"})
+    EXPECT_TRUE(std::filesystem::exists(d.file("out/") + f)) << f;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(attached in (1 pass[^e]|([02-9]|[0-9][0-9]+) passes))"))) << r.out;
   std::ifstream in(d.file("out/assembly.json"));
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["build_volume"]["printer"], "default");
