@@ -3,7 +3,9 @@
 // Files are written into a sibling temporary folder (DIR.interlock-tmp-PID) which is then
 // renamed to DIR. An existing DIR is replaced only with `force`, and only after the new
 // folder is complete (the old one is moved aside, the new one renamed in, the old removed).
-// A failure removes the temporary folder and leaves DIR as it was.
+// A failure removes the temporary folder and leaves DIR as it was. SIGINT, SIGTERM, SIGHUP
+// and SIGQUIT are held while the folder is written and take effect after it (a Ctrl-C
+// there leaves the finished folder, not a temporary one).
 #pragma once
 
 #include <string>

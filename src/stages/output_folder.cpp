@@ -1,6 +1,8 @@
 // output_folder.cpp — temporary sibling folder, then rename.
 #include "interlock/output_folder.h"
 
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,6 +18,28 @@ fs::path clean(const std::string& dir) {
   if (!p.empty() && p.filename().empty()) p = p.parent_path();  // "out/" -> "out"
   return p;
 }
+
+/// SIGINT, SIGTERM, SIGHUP and SIGQUIT held while it lives (in this thread, the only one
+/// running while the folder is written): a Ctrl-C then takes effect once the folder is in
+/// place or cleaned up, never between the temporary folder's first file and its rename.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&held, s);
+    active_ = pthread_sigmask(SIG_BLOCK, &held, &before_) == 0;
+  }
+  ~SignalsHeld() {
+    if (active_) pthread_sigmask(SIG_SETMASK, &before_, nullptr);
+  }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t before_{};
+  bool active_ = false;
+};
 
 }  // namespace
 
@@ -42,6 +66,7 @@ Status write_output_folder(const std::string& dir, const std::vector<OutputFile>
   const fs::path target = clean(dir);
   const std::string suffix = ".interlock-tmp-" + std::to_string(::getpid());
   const fs::path tmp = target.string() + suffix;
+  const SignalsHeld held;  // released on every return below, after the cleanup
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   fs::remove_all(tmp, ec);

@@ -1,7 +1,11 @@
 // The output writers: SHA-256 against the FIPS 180-4 examples, binary STL read back by our
 // own loader, float rounding, the collapse of a degenerate face (the print pose's rescue)
-// and the output folder's all-or-nothing rename.
+// and the output folder's all-or-nothing rename, also when a SIGTERM comes in the middle.
 #include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -107,6 +111,50 @@ TEST(OutputFolder, ReplacesOnlyWithForceAndLeavesNoTemporary) {
     entries += n != "out" && n != "new" && n != "plain";
   }
   EXPECT_EQ(entries, 0);  // no temporary folder left
+}
+
+TEST(OutputFolder, ASignalWhileWritingLeavesTheFinishedFolderAndNoTemporary) {
+  // A child writes a folder of many files; once its temporary folder appears it gets a
+  // SIGTERM. The signal must take effect only after the rename: the child dies of it (not
+  // mid-write), the folder is complete, and no DIR.interlock-tmp-PID is left behind.
+  test::TempDir d;
+  std::vector<OutputFile> files;
+  for (int i = 0; i < 2000; ++i) {
+    std::string name = std::to_string(i);  // (not "f" + ...: GCC 12's -Wrestrict false positive)
+    name += ".bin";
+    files.push_back({name, std::string(16384, char('a' + i % 26))});
+  }
+  bool caught = false;
+  for (int attempt = 0; attempt < 5 && !caught; ++attempt) {
+    const std::string out = d.file("out" + std::to_string(attempt));
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const bool ok = bool(write_output_folder(out, files, false));
+      _exit(ok ? 0 : 1);
+    }
+    const std::string tmp = out + ".interlock-tmp-" + std::to_string(pid);
+    bool seen = false;
+    for (int spin = 0; spin < 20000000 && !seen; ++spin) {
+      seen = std::filesystem::exists(tmp);
+      int status = 0;
+      if (!seen && waitpid(pid, &status, WNOHANG) == pid) break;  // finished before we looked
+      if (seen) {
+        kill(pid, SIGTERM);
+        ASSERT_EQ(waitpid(pid, &status, 0), pid);
+        ASSERT_TRUE(WIFSIGNALED(status)) << "the child ended with status " << status;
+        EXPECT_EQ(WTERMSIG(status), SIGTERM);
+        caught = true;
+      }
+    }
+    if (!seen) continue;
+    EXPECT_FALSE(std::filesystem::exists(tmp));
+    ASSERT_TRUE(std::filesystem::is_directory(out)) << "the folder was not renamed into place";
+    int count = 0;
+    for (const auto& e : std::filesystem::directory_iterator(out)) count += e.is_regular_file();
+    EXPECT_EQ(count, 2000);
+  }
+  EXPECT_TRUE(caught) << "the temporary folder was never seen: the writes were too quick to signal in";
 }
 
 }  // namespace
