@@ -480,6 +480,12 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
         PipelineResult::CountTried t{n, options.grid.resolution, st ? "ok" : st.error().message};
         if (!st && r.has_parts && !r.attach.ok()) t.unattached = int64_t(r.attach.unattached.size()), t.sets = r.attach_tries;
         t.again = again;
+        if (options.on_progress)
+          options.on_progress("resolution " + std::to_string(t.resolution) + ", " + std::to_string(n) + " parts: " +
+                              (st ? std::string("found")
+                                  : t.unattached >= 0 ? std::to_string(t.unattached) + " voxels left unattached"
+                                                      : std::string("no layout")) +
+                              (again ? ", with the time held back" : ""));
         r.counts_tried.push_back(std::move(t));
       }
       return st;

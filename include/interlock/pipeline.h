@@ -67,6 +67,10 @@ struct PipelineOptions {
   /// again with it in the load when it finds one (the same outputs, report and errors;
   /// false: in the load, as `interlock --check` does it).
   bool self_check_beside = true;
+  /// Called with a line for a person as each automatic part count is tried ("resolution
+  /// 12, 6 parts: no layout"), so that a long climb is not silent (the CLI prints them on
+  /// stderr once the run has taken a second).
+  std::function<void(const std::string&)> on_progress;
 };
 
 struct StageTime {

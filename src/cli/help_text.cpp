@@ -238,7 +238,10 @@ OPTIONS
 
 OUTPUT
     Results go to stdout; diagnostics ("error: ...", "warning: ...") go to stderr, with a
-    progress line for every stage that takes more than a second.
+    progress line for every stage that takes more than a second and, once the run has
+    taken a second, one for every count the automatic part count tries (e.g.
+    "interlock: resolution 12, 9 parts: no layout", then the seconds so far). --quiet
+    turns them off.
 
 EXIT STATUS
     0   success

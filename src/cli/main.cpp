@@ -1,5 +1,6 @@
 // main.cpp — parse, run, print, map errors to exit codes. No algorithm lives here.
 #include <cstdio>
+#include <iomanip>
 #include <iostream>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_report_json.h"
 #include "interlock/pipeline.h"
+#include "interlock/timer.h"
 
 namespace {
 
@@ -71,9 +73,20 @@ int run(int argc, char** argv) {
   }
   // Progress: a line for every stage that took more than a second.
   auto progress = [&](const StageTime& t) {
-    if (!opts.quiet && t.seconds > 1.0) std::cerr << "interlock: " << t.stage << " done in " << t.seconds << " s\n";
+    if (!opts.quiet && t.seconds > 1.0)
+      std::cerr << "interlock: " << t.stage << " done in " << std::fixed << std::setprecision(2) << t.seconds << " s\n"
+                << std::defaultfloat << std::setprecision(6);
   };
-  auto result = run_pipeline(opts.pipeline, progress);
+  // And, once the run has taken a second, one for every part count the automatic count
+  // tries: the ball at 300 mm into the MINI climbs through 15 counts on three grids for 25 s.
+  const Stopwatch run_watch;
+  PipelineOptions options = opts.pipeline;
+  options.on_progress = [&](const std::string& line) {
+    if (!opts.quiet && run_watch.seconds() > 1.0)
+      std::cerr << "interlock: " << line << " (" << std::fixed << std::setprecision(1) << run_watch.seconds() << " s)\n"
+                << std::defaultfloat << std::setprecision(6);
+  };
+  auto result = run_pipeline(options, progress);
   if (!result) {
     std::cerr << "error: " << result.error().message << "\n";
     return exit_code(result.error().code);

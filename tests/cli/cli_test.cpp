@@ -210,6 +210,32 @@ TEST(Cli, PrinterPresetsMarginAndTheDefaultBuildVolume) {
   EXPECT_TRUE(nlohmann::json::parse(r.out)["build_volume"]["usable_mm"].is_null());
 }
 
+// A long automatic climb is not silent: one progress line per count tried, in the order
+// of the report's counts (the CLI prints them on stderr once the run has taken a second).
+TEST(Cli, TheAutomaticCountReportsEachCountAsItIsTried) {
+  test::TempDir d;
+  test::write_binary_stl(d.file("bar.stl"), test::make_box({0, 0, 0}, {200, 120, 100}));
+  PipelineOptions p;
+  p.input = d.file("bar.stl");
+  p.grid.resolution = 12;
+  p.auto_parts = true;
+  p.build_volume_mm = {110, 110, 110};  // 2 parts cannot hold 200 mm: the count climbs
+  p.stop_before_csg = true;
+  std::vector<std::string> lines;
+  p.on_progress = [&](const std::string& line) { lines.push_back(line); };
+  auto r = run_pipeline(p);
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& tried = r.value().counts_tried;
+  ASSERT_GE(tried.size(), 2u);
+  ASSERT_EQ(lines.size(), tried.size());
+  for (size_t i = 0; i < tried.size(); ++i) {
+    const std::string head = "resolution 12, " + std::to_string(tried[i].parts) + " parts: ";
+    EXPECT_EQ(lines[i].rfind(head, 0), 0u) << lines[i];
+    EXPECT_EQ(lines[i] == head + "found", tried[i].outcome == "ok") << lines[i] << " / " << tried[i].outcome;
+  }
+  EXPECT_EQ(lines.front(), "resolution 12, 2 parts: no layout");
+}
+
 // Without --parts the count is the smallest that fits, from the box-volume lower bound.
 TEST(Cli, AutomaticPartCountIsTheSmallestThatFits) {
   test::TempDir d;
