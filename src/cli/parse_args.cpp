@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -98,6 +99,76 @@ std::optional<uint64_t> parse_seed(const std::string& text) {
   return v;
 }
 
+namespace {
+
+/// Edit distance (insertions, deletions, substitutions) between two short strings.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string usage_message(const std::string& what, const std::vector<std::string>& options) {
+  const auto starts = [&](const std::string& p) { return what.rfind(p, 0) == 0; };
+  // "The following argument(s) was/were not expected: X [Y ...]"
+  if (starts("The following argument")) {
+    // The unknown option first, if any (CLI11 lists "--part 3" as "3 --part").
+    const size_t colon = what.find(": ");
+    std::string first, list = colon == std::string::npos ? std::string() : what.substr(colon + 2);
+    for (size_t at = 0; at < list.size();) {
+      const size_t end = std::min(list.find(' ', at), list.size());
+      const std::string token = list.substr(at, end - at);
+      if (first.empty() || (token.rfind("-", 0) == 0 && first.rfind("-", 0) != 0)) first = token;
+      at = end + 1;
+    }
+    if (first.rfind("-", 0) == 0) {
+      const std::string name = first.substr(0, first.find('='));
+      std::string best;
+      size_t best_distance = 3;  // at most two edits away, and closer than the others
+      for (const std::string& o : options)
+        if (const size_t dist = edit_distance(name, o); dist < best_distance) best_distance = dist, best = o;
+      // Or the one option it begins ("--out": --output).
+      if (best.empty() && name.size() >= 4) {
+        std::vector<std::string> begun;
+        for (const std::string& o : options)
+          if (o.rfind(name, 0) == 0) begun.push_back(o);
+        if (begun.size() == 1) best = begun.front();
+      }
+      return "unknown option " + name + (best.empty() ? "" : "; did you mean " + best + "?") + " (see --help)";
+    }
+    if (!first.empty()) return "unexpected argument '" + first + "': interlock takes one INPUT file (see --help)";
+  }
+  const size_t colon = what.find(": ");
+  const std::string option = colon == std::string::npos ? std::string() : what.substr(0, colon);
+  if (option.rfind("--", 0) == 0 || option.rfind("-o", 0) == 0) {
+    const std::string rest = what.substr(colon + 2);
+    // "--parts: 1 required INT missing"
+    if (rest.find("required") != std::string::npos && rest.find("missing") != std::string::npos)
+      return option + " needs a value (see --help)";
+    // "--longest: At Most 1 required but received 2"
+    if (rest.rfind("At Most 1 required but received ", 0) == 0)
+      return option + " is given " + rest.substr(std::string("At Most 1 required but received ").size()) +
+             " times; give it once";
+  }
+  // "Could not convert: --parts = 99999999999"
+  const std::string prefix = "Could not convert: ";
+  if (const size_t eq = what.find(" = "); starts(prefix) && eq != std::string::npos)
+    return what.substr(prefix.size(), eq - prefix.size()) + ": '" + what.substr(eq + 3) +
+           "' is not a value it takes (see --help)";
+  return what;
+}
+
 std::vector<std::string> long_option_names() {
   Parser p;
   std::vector<std::string> names;
@@ -112,13 +183,7 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   try {
     p.app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    std::string what = e.what();
-    // CLI11's "Could not convert: --parts = 99999999999" as our messages read.
-    const std::string prefix = "Could not convert: ";
-    if (const size_t eq = what.find(" = "); what.rfind(prefix, 0) == 0 && eq != std::string::npos)
-      what = what.substr(prefix.size(), eq - prefix.size()) + ": '" + what.substr(eq + 3) +
-             "' is not a value it takes (see --help)";
-    return make_error(ErrorCode::InvalidArgument, what);
+    return make_error(ErrorCode::InvalidArgument, usage_message(e.what(), long_option_names()));
   }
   CliOptions opts = p.opts;
   opts.pipeline.auto_parts = p.app.count("--parts") == 0;

@@ -32,6 +32,11 @@ std::optional<std::array<double, 3>> parse_build_volume(const std::string& text)
 /// "12345" (decimal digits, 0 to 2^64 - 1) or nothing: no sign, no wrap, no clamping.
 std::optional<uint64_t> parse_seed(const std::string& text);
 
+/// CLI11's parse error as our messages read: an unknown option with the nearest one ("did
+/// you mean --parts?"), a second INPUT, a missing value, an option given twice, a value
+/// that does not convert. Anything else as it came.
+std::string usage_message(const std::string& what, const std::vector<std::string>& options);
+
 /// The man-page style text printed by --help.
 const char* help_text();
 

@@ -356,6 +356,31 @@ TEST(Cli, PartOptionsAreChecked) {
   }
 }
 
+TEST(Cli, UsageErrorsSayWhatWasMeant) {
+  // CLI11's own words ("The following argument was not expected: --part") as ours: the
+  // nearest option when it is close, the one it begins, and none when two are as near.
+  const std::vector<std::string> names = cli::long_option_names();
+  const auto message = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), "interlock");
+    std::vector<const char*> argv;
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    auto r = cli::parse_args(int(argv.size()), argv.data());
+    EXPECT_FALSE(r);
+    return r ? std::string() : r.error().message;
+  };
+  EXPECT_EQ(message({"m.stl", "--part", "3"}), "unknown option --part; did you mean --parts? (see --help)");
+  EXPECT_EQ(message({"m.stl", "--resolutoin", "4"}), "unknown option --resolutoin; did you mean --resolution? (see --help)");
+  EXPECT_EQ(message({"m.stl", "--out", "x"}), "unknown option --out; did you mean --output? (see --help)");
+  EXPECT_EQ(message({"m.stl", "--tiny", "3"}), "unknown option --tiny (see --help)");  // -volume or -contact
+  EXPECT_EQ(message({"m.stl", "--frobnicate"}), "unknown option --frobnicate (see --help)");
+  EXPECT_EQ(message({"a.stl", "b.stl"}), "unexpected argument 'b.stl': interlock takes one INPUT file (see --help)");
+  EXPECT_EQ(message({"m.stl", "--parts"}), "--parts needs a value (see --help)");
+  EXPECT_EQ(message({"m.stl", "--longest", "3", "--longest", "4"}), "--longest is given 2 times; give it once");
+  EXPECT_EQ(message({"m.stl", "--parts=3x"}), "--parts: '3x' is not a value it takes (see --help)");
+  // Anything else passes through as it came.
+  EXPECT_EQ(cli::usage_message("something new", names), "something new");
+}
+
 TEST(Cli, SeedsAreWholeNumbersAsTyped) {
   // CLI11 alone read "-5" as 2^64 - 5 and anything over 2^64 - 1 as 2^64 - 1: two seeds
   // typed differently gave the same parts without a word.
