@@ -57,6 +57,7 @@ add_library(interlock_core STATIC
   stages/deform_remesh.cpp
   stages/sample_voxels.cpp
   stages/material_boxes.cpp
+  stages/part_count_bound.cpp
   stages/choose_grid.cpp
   stages/classify_voxels.cpp
   stages/load_mesh.cpp

@@ -14,6 +14,7 @@
 #include "interlock/format_mm.h"
 #include "interlock/output_folder.h"
 #include "interlock/parallel.h"
+#include "interlock/part_count_bound.h"
 #include "interlock/timer.h"
 #include "stages/dump_voxels.h"
 
@@ -441,6 +442,23 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
   //    A part whose CSG result is not clean (two pieces where a thin neck of the model
   //    crossed its voxels, say) sends the run back to make other parts, twice at most.
   PipelineOptions attempt = options;
+  // Fewer parts than cells that lie pairwise too far apart to share one cannot fit: a
+  // --parts below that fails now, and the automatic count skips those counts (a 200 mm bar
+  // into 110 mm cubes spent 20 of its 28 s on 2 and 3 parts, which its four corners rule out).
+  if (options.build_volume_mm[0] > 0 && build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, 0)) {
+    const int at_most = std::max(options.max_auto_parts, options.extraction.parts);
+    r.cells_apart = int(cells_pairwise_apart(r.grid.dims, r.material, options.build_volume_mm, at_most).size());
+    const std::string why = std::to_string(r.cells_apart) +
+                            " voxels of the model lie pairwise too far apart for one part to hold two of them";
+    if (!options.auto_parts && r.cells_apart > options.extraction.parts)
+      return make_error(ErrorCode::NoSolution, std::to_string(options.extraction.parts) +
+                                                   " parts cannot fit the build volume: " + why + "; use --parts " +
+                                                   std::to_string(r.cells_apart) + " or more, or a larger build volume");
+    if (options.auto_parts && r.cells_apart > options.max_auto_parts)
+      return make_error(ErrorCode::NoSolution, "the build volume needs more than " + std::to_string(options.max_auto_parts) +
+                                                   " parts, the automatic count's most: " + why +
+                                                   "; give --parts, or a larger build volume");
+  }
   if (options.auto_parts) attempt.extraction.parts = smallest_part_count(r, options);
   // The closest attempt's second try: its count only, with all the time, the next seeds.
   const bool again = options.auto_parts && log && log->again;
@@ -491,6 +509,18 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
       return st;
     };
     int failed = 0;  // the largest count that failed below the one found (0: none)
+    // The counts below cells_apart are skipped, as if they had failed (they would): the
+    // climb goes on through the same counts as without the bound, and the bisection stays
+    // above it. (Starting the climb at the bound instead moved every count after it: the
+    // ball at 300 mm into the MINI then tried 8, 12, 18, 27 on each grid and found none.)
+    if (options.auto_parts && !again && r.cells_apart > attempt.extraction.parts) {
+      failed = r.cells_apart - 1;
+      while (attempt.extraction.parts < r.cells_apart) {
+        const int next = next_auto_count(attempt.extraction.parts, std::max(cap, r.cells_apart));
+        if (next <= attempt.extraction.parts) break;
+        attempt.extraction.parts = next;
+      }
+    }
     for (;;) {
       Status st = try_count(attempt.extraction.parts);
       if (st) break;
@@ -520,6 +550,13 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
       found.timings = std::move(r.timings);
       r = std::move(found);
       failed = mid;
+      // The failed count's search is the extraction's time (a failure calls no done()):
+      // left on the clock, the next stage got it (a 240 mm bar's clearance "took" 3.4 s).
+      for (auto t = r.timings.rbegin(); t != r.timings.rend(); ++t)
+        if (t->stage == "extract+attach") {
+          t->seconds += watch.lap();
+          break;
+        }
     }
     if (!options.dump_dir.empty()) {
       Status st = dump_parts(options.dump_dir + "/parts.ply", r.grid, r.parts.layout);

@@ -166,6 +166,7 @@ nlohmann::ordered_json part_count_object(const PipelineResult& r) {
                      {"again", t.again}});
   return {{"automatic", !r.counts_tried.empty()},
           {"parts", r.has_parts ? r.parts.layout.part_count : 0},
+          {"at_least", r.cells_apart},
           {"whole_model", r.whole},
           {"tried", tried}};
 }

@@ -127,6 +127,10 @@ struct PipelineResult {
     bool again = false;       ///< tried with the time held back: the closest attempt once more, or the middle grid's next count (kClosestRetryShare)
   };
   std::vector<CountTried> counts_tried;  ///< the automatic part count's attempts, in order
+  /// Cells of the model no two of which one part could hold (cells_pairwise_apart): the
+  /// parts needed at least on this grid, 0 without a build volume. The automatic count
+  /// starts there; a --parts below it fails at once.
+  int cells_apart = 0;
   int boundary_margin_voxels = 0;  ///< room per axis the internal parts left for boundary voxels
   /// Which of make_parts' rounds made the parts kept: the sets without a margin tried
   /// first (kProbeShare), the reach round, or a uniform margin (boundary_margin_voxels).

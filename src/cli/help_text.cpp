@@ -168,7 +168,10 @@ OPTIONS
         range is bisected down while time is left (14 works: 11, then 10 or 12). Each
         count gets a quarter of its grid's share of --time-limit and all of them fit
         within it, then finer grids are tried (see --resolution); the report lists the
-        counts and grids tried, in order.
+        counts and grids tried, in order. Counts below the number of voxels of the model
+        that lie pairwise too far apart for one part to hold two of them (found by
+        sweeps, reported as "at least") cannot fit: they are skipped, and a --parts
+        below it fails at once (exit status 3) with the count that could.
         A model that fits the build volume as it is stays whole: one part, the checked
         model itself (no voxels, no CSG; assembly.json says "whole_model"). Without a
         build volume (--printer none): 6. The parts are made from the internal voxels

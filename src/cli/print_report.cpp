@@ -1,5 +1,6 @@
 #include "cli/print_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -98,6 +99,7 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
       if (i == 0 || t.resolution != r.counts_tried[i - 1].resolution) out << (i ? ";" : "") << " resolution " << t.resolution << ":";
       out << " " << t.parts << (t.outcome == "ok" ? " (ok" : " (no") << (t.again ? ", again)" : ")");
     }
+    if (r.cells_apart > 2) out << "; at least " << r.cells_apart << " (voxels no part can hold two of)";
     out << "\n";
   }
   if (r.has_parts && r.whole) {
@@ -151,11 +153,17 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
     else out << "written      nothing (no -o DIR given)\n";
   }
   out << "time        ";
+  // A stage run more than once (the automatic count's bisection) is summed, in the order
+  // of its first run, as in the JSON report.
+  std::vector<StageTime> stages;
   double total = 0;
   for (const StageTime& t : r.timings) {
-    out << " " << t.stage << " " << fixed(t.seconds) << " s,";
+    auto same = std::find_if(stages.begin(), stages.end(), [&](const StageTime& s) { return s.stage == t.stage; });
+    if (same == stages.end()) stages.push_back(t);
+    else same->seconds += t.seconds;
     total += t.seconds;
   }
+  for (const StageTime& t : stages) out << " " << t.stage << " " << fixed(t.seconds) << " s,";
   out << " total " << fixed(total) << " s; peak memory " << r.peak_rss_kib / 1024 << " MiB\n";
 }
 

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "cli/parse_args.h"
+#include "cli/print_report.h"
 #include "interlock/assembly_file.h"
 #include "interlock/extract_parts.h"
 #include "interlock/pipeline.h"
@@ -221,6 +223,7 @@ TEST(Cli, TheAutomaticCountReportsEachCountAsItIsTried) {
   p.auto_parts = true;
   p.build_volume_mm = {110, 110, 110};  // 2 parts cannot hold 200 mm: the count climbs
   p.stop_before_csg = true;
+  p.extraction.time_limit_s = 60;  // as the CLI's
   std::vector<std::string> lines;
   p.on_progress = [&](const std::string& line) { lines.push_back(line); };
   auto r = run_pipeline(p);
@@ -233,7 +236,23 @@ TEST(Cli, TheAutomaticCountReportsEachCountAsItIsTried) {
     EXPECT_EQ(lines[i].rfind(head, 0), 0u) << lines[i];
     EXPECT_EQ(lines[i] == head + "found", tried[i].outcome == "ok") << lines[i] << " / " << tried[i].outcome;
   }
-  EXPECT_EQ(lines.front(), "resolution 12, 2 parts: no layout");
+  // The four corners of its 200 x 120 face rule out 2 and 3, which the climb from 2 (2, 3,
+  // 5, 8) skips: 5 first, then 8, and the bisection stays above 3.
+  EXPECT_EQ(r.value().cells_apart, 4);
+  EXPECT_EQ(tried.front().parts, 5);
+  for (const auto& t : tried) EXPECT_GE(t.parts, 4);
+  EXPECT_EQ(lines.back(), "resolution 12, " + std::to_string(r.value().parts.layout.part_count) + " parts: found");
+  // The bisection ran the extraction more than once: the summary's time line names each
+  // stage once (the JSON report sums them the same way).
+  std::ostringstream summary;
+  cli::print_pipeline_summary(summary, r.value());
+  const std::string text = summary.str(), time = text.substr(text.find("\ntime "));
+  EXPECT_GE(std::count_if(r.value().timings.begin(), r.value().timings.end(),
+                          [](const StageTime& t) { return t.stage == "extract+attach"; }),
+            2)
+      << time;
+  EXPECT_EQ(time.find(" extract+attach "), time.rfind(" extract+attach ")) << time;
+  EXPECT_NE(time.find(" extract+attach "), std::string::npos) << time;
 }
 
 // Without --parts the count is the smallest that fits, from the box-volume lower bound.
@@ -469,6 +488,24 @@ TEST(Cli, NoSolutionExitsWith3AndAHint) {
   test::CommandResult r = run_interlock({d.file("t.stl"), "--resolution", "24", "--build-volume", "4x4x4", "--margin", "0"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("build volume is too small"), std::string::npos) << r.err;
+  // Fewer parts than cells that lie pairwise too far apart: exit 3 at once, with the count
+  // that could. A 200 x 120 x 100 mm bar into 110 mm cubes: the corners of its long face.
+  test::write_binary_stl(d.file("bar.stl"), test::make_box({0, 0, 0}, {200, 120, 100}));
+  r = run_interlock({d.file("bar.stl"), "--resolution", "12", "--parts", "3", "--build-volume", "110x110x110",
+                     "--margin", "0"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("error: 3 parts cannot fit the build volume: 4 voxels of the model lie pairwise too far apart "
+                       "for one part to hold two of them; use --parts 4 or more, or a larger build volume"),
+            std::string::npos)
+      << r.err;
+  // A 1 m rod of 10 mm voxels into 25 mm cubes: more cells apart than the automatic count
+  // goes to (every other voxel), so it says so instead of searching 45 parts.
+  test::write_binary_stl(d.file("rod.stl"), test::make_box({0, 0, 0}, {1000, 20, 20}));
+  r = run_interlock({d.file("rod.stl"), "--resolution", "100", "--build-volume", "25x25x25", "--margin", "0", "--json"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("error: the build volume needs more than 45 parts, the automatic count's most: 46 voxels"),
+            std::string::npos)
+      << r.err;
   // 30 parts in a thin ring cannot all be locked: exit 3 with advice, quickly.
   r = run_interlock({d.file("t.stl"), "--resolution", "12", "--parts", "30", "--time-limit", "1"});
   EXPECT_EQ(r.exit_code, 3) << r.err;

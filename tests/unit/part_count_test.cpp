@@ -1,9 +1,12 @@
-// The automatic part count's schedule: the lower bound from the boxes' volumes, the
+// The automatic part count's schedule: the lower bounds (the boxes' volumes, cells no part
+// can hold two of), the
 // counts it climbs through after failures and the thin-wall grid, exact on constructed cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
+#include "interlock/part_count_bound.h"
 #include "interlock/pipeline.h"
 
 namespace interlock {
@@ -40,6 +43,67 @@ TEST(PartCount, LowerBoundIsTheRatioOfTheSortedBoxes) {
   r.input.bbox_mm = {{0, 0, 0}, {300, 300, 300}};
   o.build_volume_mm = {170, 170, 170};
   EXPECT_EQ(smallest_part_count(r, o), 6);  // 1.765^3 = 5.5
+}
+
+/// Full cells of `size` mm in a grid of `dims`, where `solid` says: their boxes, as the
+/// verifier's material boxes.
+std::vector<MaterialBox> solid_cells(const std::array<int, 3>& dims, double size, bool (*solid)(int, int, int)) {
+  const size_t cells = size_t(dims[0]) * size_t(dims[1]) * size_t(dims[2]);
+  std::vector<MaterialBox> m(cells);
+  for (int z = 0; z < dims[2]; ++z)
+    for (int y = 0; y < dims[1]; ++y)
+      for (int x = 0; x < dims[0]; ++x)
+        if (solid(x, y, z)) {
+          MaterialBox& b = m[size_t((z * dims[1] + y) * dims[0] + x)];
+          b.add(Vec3{x * size, y * size, z * size});
+          b.add(Vec3{(x + 1) * size, (y + 1) * size, (z + 1) * size});
+        }
+  return m;
+}
+
+/// No two of `cells` fit `volume` together: what makes them a lower bound.
+void expect_pairwise_apart(const std::vector<CellIndex>& cells, const std::vector<MaterialBox>& material,
+                           const std::array<double, 3>& volume) {
+  for (size_t i = 0; i < cells.size(); ++i)
+    for (size_t j = i + 1; j < cells.size(); ++j) {
+      MaterialBox u = material[size_t(cells[i])];
+      u.add(material[size_t(cells[j])]);
+      EXPECT_FALSE(fits_build_volume(u, volume)) << cells[i] << " " << cells[j];
+    }
+}
+
+TEST(PartCount, CellsPairwiseApartProveALowerBound) {
+  // A 200 x 120 x 100 mm bar of 10 mm cells into 110 mm cubes: its four corner columns of
+  // the 200 x 120 face lie pairwise more than 110 mm apart along x or y (the box volumes
+  // only say 1.98, so 2).
+  const std::array<int, 3> dims{20, 12, 10};
+  const auto bar = solid_cells(dims, 10, [](int, int, int) { return true; });
+  const std::vector<CellIndex> apart = cells_pairwise_apart(dims, bar, {110, 110, 110}, 45);
+  EXPECT_EQ(apart.size(), 4u);
+  expect_pairwise_apart(apart, bar, {110, 110, 110});
+  // Four is the most: along x two cells at most lie over 100 mm apart (centres 5..195 mm),
+  // along y two (5 and 115), along z none. Turned on its side the same.
+  const std::array<int, 3> turned{12, 20, 10};
+  EXPECT_EQ(cells_pairwise_apart(turned, solid_cells(turned, 10, [](int, int, int) { return true; }), {110, 110, 110}, 45)
+                .size(),
+            4u);
+  // A volume that holds 200 x 120 but not 100 as well (sorted: 100 fits 110, 120 the 210,
+  // 200 the 250): one part could hold it all.
+  EXPECT_EQ(cells_pairwise_apart(dims, bar, {250, 210, 110}, 45).size(), 1u);
+  // 190 x 130 x 110: only the 200 mm side is too long, by a cell: its two ends.
+  EXPECT_EQ(cells_pairwise_apart(dims, bar, {190, 130, 110}, 45).size(), 2u);
+  // At most `at_most` + 1; nothing without a build volume or with a mismatched grid.
+  EXPECT_EQ(cells_pairwise_apart(dims, bar, {110, 110, 110}, 2).size(), 3u);
+  EXPECT_TRUE(cells_pairwise_apart(dims, bar, {0, 0, 0}, 45).empty());
+  EXPECT_TRUE(cells_pairwise_apart({3, 3, 3}, bar, {110, 110, 110}, 45).empty());
+  // A square frame 300 mm across with a 30 mm rim, into 110 mm cubes: its four corners and
+  // the middles of its four sides lie pairwise over 110 mm apart, and no ninth cell can (each
+  // side holds three positions over 100 mm apart, the corners shared): 8.
+  const std::array<int, 3> ring{30, 30, 1};
+  const auto frame = solid_cells(ring, 10, [](int x, int y, int) { return x < 3 || y < 3 || x >= 27 || y >= 27; });
+  const std::vector<CellIndex> rim = cells_pairwise_apart(ring, frame, {110, 110, 110}, 45);
+  EXPECT_EQ(rim.size(), 8u);
+  expect_pairwise_apart(rim, frame, {110, 110, 110});
 }
 
 TEST(PartCount, ThinWallGridHasVoxelsOfVolumeOverArea) {
