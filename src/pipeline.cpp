@@ -113,6 +113,9 @@ Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const 
     const PipelineResult::CountTried* c = closest_attempt(log.tried);
     return c && c->unattached <= kRoomVoxels ? c : nullptr;
   };
+  // The grids that found nothing took time too: it goes first in the report's timings, so
+  // that they add up to the run (the ball at 300 mm into the MINI: 10 of its 15 s).
+  const Stopwatch wall;
   int last_resolution = 0;
   for (size_t g = 0; g <= grids; ++g) {
     PipelineOptions o = options;
@@ -131,6 +134,7 @@ Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const 
     }
     last_resolution = o.grid.resolution;
     o.extraction.time_limit_s = share;
+    o.earlier_grids_s = g == 0 ? 0 : wall.seconds();
     auto r = run_pipeline_once(o, on_stage, &log);
     if (r) return r;  // its counts_tried has the coarser grids' counts first
     // Only "no layout" makes a finer grid worth a try; a finer grid that breaks another
@@ -159,6 +163,7 @@ Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const 
     o.grid.resolution = c->resolution;
     o.extraction.time_limit_s = std::max(time_left(), 0.05 * limit);
     log.again = *c;
+    o.earlier_grids_s = wall.seconds();
     auto r = run_pipeline_once(o, on_stage, &log);
     if (r) return r;
     if (r.error().code != ErrorCode::NoSolution) return r.error();
@@ -238,6 +243,7 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
   PipelineResult r;
   r.build_volume_mm = options.build_volume_mm;
   r.build_volume_source = options.build_volume_source;
+  if (options.earlier_grids_s > 0) r.timings.push_back({"earlier grids", options.earlier_grids_s});
   Stopwatch watch;
   const std::function<void(const char*)> done = [&](const char* stage) {
     r.timings.push_back({stage, watch.lap()});

@@ -71,6 +71,9 @@ struct PipelineOptions {
   /// 12, 6 parts: no layout"), so that a long climb is not silent (the CLI prints them on
   /// stderr once the run has taken a second).
   std::function<void(const std::string&)> on_progress;
+  /// Wall seconds the coarser grids took before this one (run_pipeline sets it): the
+  /// report's first timing, "earlier grids", so that its timings add up to the run.
+  double earlier_grids_s = 0;
 };
 
 struct StageTime {

@@ -281,6 +281,7 @@ TEST(Cli, AutomaticPartCountIsTheSmallestThatFits) {
     for (int a = 0; a < 3; ++a)
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
   EXPECT_NE(r.out.find("part count   automatic: resolution 12: 2"), std::string::npos) << r.out;
+  EXPECT_FALSE(j["timings_s"].contains("earlier grids"));  // --resolution: one grid
   r = run_interlock({d.file("bar.stl"), "--resolution", "12", "--parts", "3", "--printer", "none", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["part_count"]["automatic"], false);

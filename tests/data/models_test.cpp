@@ -172,6 +172,10 @@ TEST(SharedModels, AutomaticCountTriesAFinerGridForAThinModel) {
   EXPECT_NE(j["part_count"]["tried"].front()["outcome"], "ok");
   EXPECT_EQ(j["part_count"]["tried"].back()["resolution"], 18);
   EXPECT_EQ(j["part_count"]["tried"].back()["outcome"], "ok");
+  // The grid of 12's time is in the timings, first, so that they add up to the run.
+  ASSERT_TRUE(j["timings_s"].contains("earlier grids")) << j["timings_s"].dump();
+  EXPECT_GT(j["timings_s"]["earlier grids"].get<double>(), 0);
+  EXPECT_NE(r.out.find("time         earlier grids "), std::string::npos) << r.out;
   for (const auto& part : j["parts"])
     for (int a = 0; a < 3; ++a)
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
