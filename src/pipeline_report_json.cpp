@@ -258,6 +258,15 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   return text;
 }
 
+std::string pipeline_error_json(const Error& error, const PipelineOptions& o) {
+  const nlohmann::ordered_json j = {{"format", "interlock-report"},
+                                    {"version", 1},
+                                    {"input", {{"path", o.input}}},
+                                    {"options", options_object(o)},
+                                    {"error", {{"exit_status", exit_code(error.code)}, {"message", error.message}}}};
+  return j.dump(2);
+}
+
 std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions& o) {
   using nlohmann::ordered_json;
   const DeformReport& d = r.deformation;

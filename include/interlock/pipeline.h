@@ -187,6 +187,10 @@ Status make_whole_part(PipelineResult& r, const TriMesh& model, const PipelineOp
 
 /// The run report as JSON (what `interlock --json` prints).
 std::string pipeline_report_json(const PipelineResult& result, const PipelineOptions& options);
+/// What `interlock --json` prints for a run that failed: the same format and version, the
+/// input and options, and "error": {"exit_status", "message"} (the line stderr gets), so
+/// that a batch reading stdout sees why.
+std::string pipeline_error_json(const Error& error, const PipelineOptions& options);
 /// The output folder's assembly.json (assembly_file.h's core plus provenance, per-part
 /// geometry, options, timings).
 std::string assembly_document(const PipelineResult& result, const PipelineOptions& options);

@@ -48,7 +48,8 @@ OPTIONS
 
     --json
         Print the report (the input report with --check, the run report otherwise) as one
-        JSON object on stdout instead of text.
+        JSON object on stdout instead of text. A run that fails prints one too, with its
+        input, options and "error": {"exit_status", "message"} (the message stderr gets).
 
     --unit UNIT
         Unit of the input coordinates: mm, cm, m or in. Default: mm. Everything after

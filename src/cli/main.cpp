@@ -89,6 +89,7 @@ int run(int argc, char** argv) {
   auto result = run_pipeline(options, progress);
   if (!result) {
     std::cerr << "error: " << result.error().message << "\n";
+    if (opts.json) std::cout << pipeline_error_json(result.error(), opts.pipeline) << "\n";
     return exit_code(result.error().code);
   }
   if (!opts.quiet) {

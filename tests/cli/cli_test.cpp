@@ -507,6 +507,15 @@ TEST(Cli, NoSolutionExitsWith3AndAHint) {
   EXPECT_NE(r.err.find("error: the build volume needs more than 45 parts, the automatic count's most: 46 voxels"),
             std::string::npos)
       << r.err;
+  // With --json stdout says it too, for a batch that reads only that.
+  const auto failed = nlohmann::json::parse(r.out);
+  EXPECT_EQ(failed["format"], "interlock-report");
+  EXPECT_EQ(failed["input"]["path"], d.file("rod.stl"));
+  EXPECT_EQ(failed["error"]["exit_status"], 3);
+  EXPECT_EQ("error: " + failed["error"]["message"].get<std::string>() + "\n", r.err.substr(r.err.rfind("error: ")));
+  r = run_interlock({d.file("missing.stl"), "--json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["error"]["exit_status"], 2) << r.out;
   // 30 parts in a thin ring cannot all be locked: exit 3 with advice, quickly.
   r = run_interlock({d.file("t.stl"), "--resolution", "12", "--parts", "30", "--time-limit", "1"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
