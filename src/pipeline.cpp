@@ -501,7 +501,11 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
       Status st = make_parts(r, try_n, done);
       if (!st) r.warnings.resize(warnings);  // a failed count's warnings are not the result's
       if (options.auto_parts) {
-        PipelineResult::CountTried t{n, options.grid.resolution, st ? "ok" : st.error().message};
+        // With --voxel-size the grid's own voxels along the longest side (--resolution's
+        // default 12 is not what it used).
+        const int resolution = options.grid.voxel_size_mm > 0 ? *std::max_element(r.grid.dims.begin(), r.grid.dims.end())
+                                                               : options.grid.resolution;
+        PipelineResult::CountTried t{n, resolution, st ? "ok" : st.error().message};
         if (!st && r.has_parts && !r.attach.ok()) t.unattached = int64_t(r.attach.unattached.size()), t.sets = r.attach_tries;
         t.again = again;
         if (options.on_progress)

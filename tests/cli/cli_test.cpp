@@ -282,6 +282,14 @@ TEST(Cli, AutomaticPartCountIsTheSmallestThatFits) {
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
   EXPECT_NE(r.out.find("part count   automatic: resolution 12: 2"), std::string::npos) << r.out;
   EXPECT_FALSE(j["timings_s"].contains("earlier grids"));  // --resolution: one grid
+  // With --voxel-size the counts name the grid's own voxels along the longest side, not
+  // --resolution's default 12.
+  r = run_interlock({d.file("bar.stl"), "--voxel-size", "9", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto v = nlohmann::json::parse(r.out);
+  const auto& dims = v["grid"]["dims"];
+  EXPECT_EQ(v["part_count"]["tried"][0]["resolution"], std::max({dims[0].get<int>(), dims[1].get<int>(), dims[2].get<int>()}));
+  EXPECT_NE(v["part_count"]["tried"][0]["resolution"], 12);
   r = run_interlock({d.file("bar.stl"), "--resolution", "12", "--parts", "3", "--printer", "none", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["part_count"]["automatic"], false);
