@@ -64,6 +64,7 @@ add_library(interlock_core STATIC
   stages/mesh_report_json.cpp
   stages/dump_voxels.cpp
   pipeline.cpp
+  part_count.cpp
   pipeline_geometry.cpp
   pipeline_parts.cpp
   pipeline_write.cpp

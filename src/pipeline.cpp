@@ -14,7 +14,6 @@
 #include "interlock/format_mm.h"
 #include "interlock/output_folder.h"
 #include "interlock/parallel.h"
-#include "interlock/part_count_bound.h"
 #include "interlock/timer.h"
 #include "stages/dump_voxels.h"
 
@@ -69,27 +68,6 @@ struct GridLog {
 };
 Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
                                          GridLog* log = nullptr);
-}
-
-const PipelineResult::CountTried* closest_attempt(const std::vector<PipelineResult::CountTried>& tried) {
-  const PipelineResult::CountTried* best = nullptr;
-  for (const auto& t : tried)
-    if (t.unattached >= 0 && (!best || t.unattached < best->unattached)) best = &t;
-  return best;
-}
-
-std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& tried) {
-  const PipelineResult::CountTried* best = closest_attempt(tried);
-  if (!best) return "";
-  const std::string n = std::to_string(best->parts), res = std::to_string(best->resolution);
-  return "the closest: " + n + " parts at resolution " + res + " left " + std::to_string(best->unattached) +
-         (best->unattached == 1 ? " voxel" : " voxels") + " unattached (--parts " + n + " --resolution " + res +
-         " with a longer --time-limit may split it)";
-}
-
-int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2) {
-  if (!(longest_mm > 0 && volume_mm3 > 0 && area_mm2 > 0)) return 0;
-  return int(std::ceil(longest_mm / (volume_mm3 / area_mm2) - 1e-9));
 }
 
 namespace {
@@ -448,23 +426,8 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
   //    A part whose CSG result is not clean (two pieces where a thin neck of the model
   //    crossed its voxels, say) sends the run back to make other parts, twice at most.
   PipelineOptions attempt = options;
-  // Fewer parts than cells that lie pairwise too far apart to share one cannot fit: a
-  // --parts below that fails now, and the automatic count skips those counts (a 200 mm bar
-  // into 110 mm cubes spent 20 of its 28 s on 2 and 3 parts, which its four corners rule out).
-  if (options.build_volume_mm[0] > 0 && build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, 0)) {
-    const int at_most = std::max(options.max_auto_parts, options.extraction.parts);
-    r.cells_apart = int(cells_pairwise_apart(r.grid.dims, r.material, options.build_volume_mm, at_most).size());
-    const std::string why = std::to_string(r.cells_apart) +
-                            " voxels of the model lie pairwise too far apart for one part to hold two of them";
-    if (!options.auto_parts && r.cells_apart > options.extraction.parts)
-      return make_error(ErrorCode::NoSolution, std::to_string(options.extraction.parts) +
-                                                   " parts cannot fit the build volume: " + why + "; use --parts " +
-                                                   std::to_string(r.cells_apart) + " or more, or a larger build volume");
-    if (options.auto_parts && r.cells_apart > options.max_auto_parts)
-      return make_error(ErrorCode::NoSolution, "the build volume needs more than " + std::to_string(options.max_auto_parts) +
-                                                   " parts, the automatic count's most: " + why +
-                                                   "; give --parts, or a larger build volume");
-  }
+  // Fewer parts than cells no part can hold two of cannot fit (part_count.cpp).
+  if (Status st = bound_part_count(r, options); !st) return st.error();
   if (options.auto_parts) attempt.extraction.parts = smallest_part_count(r, options);
   // The closest attempt's second try: its count only, with all the time, the next seeds.
   const bool again = options.auto_parts && log && log->again;
@@ -519,17 +482,10 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
       return st;
     };
     int failed = 0;  // the largest count that failed below the one found (0: none)
-    // The counts below cells_apart are skipped, as if they had failed (they would): the
-    // climb goes on through the same counts as without the bound, and the bisection stays
-    // above it. (Starting the climb at the bound instead moved every count after it: the
-    // ball at 300 mm into the MINI then tried 8, 12, 18, 27 on each grid and found none.)
+    // The counts the bound rules out are skipped as if they had failed (they would).
     if (options.auto_parts && !again && r.cells_apart > attempt.extraction.parts) {
       failed = r.cells_apart - 1;
-      while (attempt.extraction.parts < r.cells_apart) {
-        const int next = next_auto_count(attempt.extraction.parts, std::max(cap, r.cells_apart));
-        if (next <= attempt.extraction.parts) break;
-        attempt.extraction.parts = next;
-      }
+      attempt.extraction.parts = first_count_from(attempt.extraction.parts, r.cells_apart, cap);
     }
     for (;;) {
       Status st = try_count(attempt.extraction.parts);
@@ -595,25 +551,5 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
 }
 
 }  // namespace
-
-int next_auto_count(int n, int cap) {
-  // From 4, to the cap of 45: 4, 6, 9, 14, 21, 32, 45. Steps of one (4, 5, 6, ...) spent a
-  // grid's time on counts a third of what a tight volume needs: a failing count costs its
-  // whole share.
-  return std::min(std::max(n + 1, (3 * n + 1) / 2), std::max(cap, n));
-}
-
-int smallest_part_count(const PipelineResult& r, const PipelineOptions& options) {
-  // A lower bound: the parts' boxes must cover the model's, so at least the ratio of the
-  // volumes of the two boxes (sorted sides against sorted limits), and 2.
-  if (options.build_volume_mm[0] <= 0) return options.extraction.parts;  // no limit: the default count
-  const Vec3 s = r.input.bbox_mm.size();
-  std::array<double, 3> e{s.x, s.y, s.z}, w = options.build_volume_mm;
-  std::sort(e.begin(), e.end());
-  std::sort(w.begin(), w.end());
-  double ratio = 1;
-  for (int a = 0; a < 3; ++a) ratio *= std::max(1.0, e[size_t(a)] / w[size_t(a)]);
-  return std::clamp(int(std::ceil(ratio - 1e-9)), 2, options.max_auto_parts);
-}
 
 }  // namespace interlock

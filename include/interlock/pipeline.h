@@ -217,6 +217,16 @@ int smallest_part_count(const PipelineResult& r, const PipelineOptions& options)
 /// The automatic part count's next count after `n` failed: half as many again (at least
 /// one more), never above `cap`; `n` itself when there is no next count.
 int next_auto_count(int n, int cap);
+/// Sets r.cells_apart (cells_pairwise_apart: the parts needed at least, 0 without a build
+/// volume or with one too small for a voxel, which make_parts reports) and fails, with
+/// NoSolution, a --parts below it or an automatic count whose bound is over max_auto_parts.
+Status bound_part_count(PipelineResult& r, const PipelineOptions& options);
+/// The automatic count's first count when the counts below `bound` are ruled out: the
+/// climb from `first` (next_auto_count, within `cap` or the bound) up to the bound, so that
+/// the counts after it are those tried without the bound. (Starting the climb at the bound
+/// itself moved every later count: the ball at 300 mm into the MINI then tried 8, 12, 18,
+/// 27 on each grid and found none.)
+int first_count_from(int first, int bound, int cap);
 /// Each count the automatic part count tries gets time_limit / this, and all counts at one
 /// resolution together at most time_limit (divided among the resolutions tried).
 constexpr double kAutoPartsShare = 4;

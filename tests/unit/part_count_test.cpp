@@ -32,6 +32,16 @@ TEST(PartCount, CountsClimbByHalfAsManyAgainUpToTheCap) {
   EXPECT_EQ(climb(9, 4), (std::vector<int>{9}));
 }
 
+TEST(PartCount, CountsBelowTheBoundAreSkippedAlongTheSameClimb) {
+  // The bar into 110 mm cubes: the climb from 2 is 2, 3, 5, 8; a bound of 4 starts it at 5.
+  EXPECT_EQ(first_count_from(2, 4, 45), 5);
+  EXPECT_EQ(first_count_from(2, 5, 45), 5);
+  EXPECT_EQ(first_count_from(2, 2, 45), 2);  // nothing ruled out
+  EXPECT_EQ(first_count_from(6, 8, 45), 9);  // the ball at 300 mm: 6 ruled out, 9 next
+  // A bound over the grid's cap still reaches the bound (the count then fails there).
+  EXPECT_EQ(first_count_from(4, 7, 6), 7);
+}
+
 TEST(PartCount, LowerBoundIsTheRatioOfTheSortedBoxes) {
   PipelineResult r;
   PipelineOptions o;
