@@ -474,7 +474,8 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
         if (options.on_progress)
           options.on_progress("resolution " + std::to_string(t.resolution) + ", " + std::to_string(n) + " parts: " +
                               (st ? std::string("found")
-                                  : t.unattached >= 0 ? std::to_string(t.unattached) + " voxels left unattached"
+                                  : t.unattached >= 0 ? std::to_string(t.unattached) +
+                                                            (t.unattached == 1 ? " voxel" : " voxels") + " left unattached"
                                                       : std::string("no layout")) +
                               (again ? ", with the time held back" : ""));
         r.counts_tried.push_back(std::move(t));

@@ -74,6 +74,7 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
             {"passes", r.attach.passes},
             {"attached", r.attach.attached},
             {"as_planned", r.attach.by_owner},
+            {"in_sweep", r.attach.forced},
             {"room_made", r.attach.room_made},
             {"unattached", r.attach.unattached.size()},
             {"rejected",

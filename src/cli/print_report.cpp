@@ -77,6 +77,27 @@ void print_voxel_stages(std::ostream& out, const PipelineResult& r) {
       << " vertices; " << r.saliency_edges << " boundary voxel pairs, " << r.strong_saliency_edges << " strongly salient\n";
 }
 
+}  // namespace
+
+/// "N boundary voxels attached in P passes" (of Algorithm 1). Before those passes, voxels
+/// in a part's way out join that part (the forced pass) and, after the reach round, voxels
+/// join the part it sized for them; when that placed every one, no pass ran, and the
+/// phrase says where they went instead of "in 0 passes".
+std::string attached_phrase(const AttachReport& a) {
+  if (a.attached == 0 && a.passes == 0 && a.unattached.empty()) return "no boundary voxels to attach";
+  const std::string n = std::to_string(a.attached) + (a.attached == 1 ? " boundary voxel attached" : " boundary voxels attached");
+  if (a.passes > 0) return n + " in " + std::to_string(a.passes) + (a.passes == 1 ? " pass" : " passes");
+  std::string how;
+  if (a.by_owner > 0)
+    how = std::to_string(a.by_owner) + (a.by_owner == 1 ? " to the part planned for it" : " to the parts planned for them");
+  if (a.forced > 0)
+    how += (how.empty() ? "" : ", ") + std::to_string(a.forced) +
+           (a.forced == 1 ? " to the part whose way out it lies in" : " to the parts whose way out they lie in");
+  return n + " before any pass of Algorithm 1" + (how.empty() ? std::string() : " (" + how + ")");
+}
+
+namespace {
+
 void print_parts(std::ostream& out, const PipelineResult& r) {
   const BuildVolumeSource& bv = r.build_volume_source;
   if (r.build_volume_mm[0] > 0) {
@@ -109,8 +130,7 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
     std::vector<int64_t> size(size_t(layout.part_count) + 1, 0);
     for (PartId l : layout.labels) ++size[size_t(l)];
     out << "parts        " << layout.part_count << " interlocking parts (" << (r.verification.ok ? "verified" : "NOT verified")
-        << "), largest/smallest " << fixed(size_ratio(layout)) << "; " << r.attach.attached
-        << " boundary voxels attached in " << r.attach.passes << (r.attach.passes == 1 ? " pass" : " passes")
+        << "), largest/smallest " << fixed(size_ratio(layout)) << "; " << attached_phrase(r.attach)
         << (r.attach.room_made > 0 ? " (" + std::to_string(r.attach.room_made) + " where a neighbouring part made room)" : std::string())
         << (r.attach_tries > 1 ? " (parts made " + std::to_string(r.attach_tries) + " times)" : std::string()) << "\n";
     out << "seams        saliency score " << fixed(r.seams.score_before) << " -> " << fixed(r.seams.score_after) << " ("
