@@ -275,7 +275,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
                                  "connected region of internal voxels, where the parts are made: a finer --resolution may join them)";
     return make_error(ErrorCode::NoSolution,
                       std::to_string(r.attach.unattached.size()) + what + kUnattachedPhrase + " " +
-                          "after " + std::to_string(r.attach_tries) + " sets of parts (the first at voxel (" +
+                          "after " + std::to_string(r.attach_tries) + (r.attach_tries == 1 ? " set" : " sets") + " of parts (the first at voxel (" +
                           std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
                           "); candidate parts were passed over " + std::to_string(r.attach.rejected.build_volume) +
                           "x for the build volume, " +
