@@ -63,6 +63,7 @@ add_library(interlock_core STATIC
   stages/load_mesh.cpp
   stages/mesh_report_json.cpp
   stages/dump_voxels.cpp
+  input_solids.cpp
   pipeline.cpp
   part_count.cpp
   pipeline_geometry.cpp

@@ -292,6 +292,13 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
     return r;
   }
 
+  // 1''. Interlocking parts are made of one solid: several separate ones (each more than a
+  //      speck) would only fail after the whole search, so they are refused now.
+  if (!options.stop_before_extraction && separate_solids(r.input) > 1) {
+    if (!check_now()) return self_intersecting;
+    return make_error(ErrorCode::InvalidInput, separate_solids_message(r.input, options.build_volume_mm));
+  }
+
   // 2-3. Voxel size and placement with the fewest undesired partial voxels; K-subdivided
   //      ray parity and the local shape of every voxel.
   auto choice_or = choose_grid(loaded.mesh, options.grid);

@@ -4,7 +4,7 @@
 // Out: a TriMesh in mm that is closed, edge- and vertex-manifold, consistently and
 //      outward oriented, free of degenerate faces and self-intersections, with positive
 //      volume; plus a MeshReport of what was found and changed. Several components are
-//      allowed (reported).
+//      allowed (reported, with the separate solids among them).
 // Fails: ErrorCode::InvalidInput, with a one-line message "FILE: defect: counts[; …]".
 // Cost:  O(F log F) for topology; self-intersection check O(F log F) (CGAL box tree).
 #pragma once
@@ -83,6 +83,14 @@ struct MeshReport {
   int64_t vertices = 0;         ///< of the mesh the pipeline uses
   int64_t triangles = 0;
   int64_t components = 0;
+  /// The separate solids: components enclosing material (positive volume once oriented;
+  /// a cavity's shell is negative), each with its volume and box, the largest first. Set
+  /// for a valid mesh only.
+  struct Solid {
+    double volume_mm3 = 0;
+    Box3 bbox_mm;
+  };
+  std::vector<Solid> solids;
   int64_t genus = -1;  ///< -1 unless closed and manifold
   double volume_mm3 = 0;
   Box3 bbox_mm;

@@ -212,6 +212,15 @@ constexpr double kMinModelMm = 1;
 constexpr double kMaxModelMm = 1e5;
 /// Below this longest side (mm) the run warns that the file's unit may not be mm.
 constexpr double kSmallModelMm = 10;
+/// A separate solid of at least this fraction of the model's volume cannot become part of
+/// any part (its voxels touch no other solid's, or a part's material would fall in two),
+/// so a model of several is refused before the search (exit 2). Smaller specks are left
+/// to the run: the deformation and the crumb check drop them, with a warning.
+constexpr double kSeparateSolidFraction = 1e-3;
+/// The solids of `input` that kSeparateSolidFraction counts (input.solids is largest first).
+size_t separate_solids(const MeshReport& input);
+/// The error for a model of several: their sizes and which fit the build volume whole.
+std::string separate_solids_message(const MeshReport& input, const std::array<double, 3>& build_volume_mm);
 /// The automatic part count's first guess (a lower bound from the boxes' volumes).
 int smallest_part_count(const PipelineResult& r, const PipelineOptions& options);
 /// The automatic part count's next count after `n` failed: half as many again (at least

@@ -250,7 +250,8 @@ OUTPUT
 EXIT STATUS
     0   success
     1   usage error: unknown option, bad option value, missing input
-    2   bad input: unreadable file or a mesh that is not a valid solid
+    2   bad input: unreadable file, a mesh that is not a valid solid, or a
+        model of several separate solids to split (one file per solid)
     3   no solution found, or a geometry step failed
     4   cannot write the output
     5   internal error (a bug; please report it)

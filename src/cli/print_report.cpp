@@ -31,6 +31,8 @@ void print_mesh_report(std::ostream& out, const MeshReport& r) {
     if (r.triangles != r.input_triangles) out << "  (" << r.input_triangles << " before repair)";
     out << "\n";
     out << "components   " << r.components << "\n";
+    if (r.solids.size() > 1)
+      out << "solids       " << r.solids.size() << " separate (components that enclose material; the rest are cavities)\n";
     out << "genus        " << (r.genus < 0 ? std::string("n/a (not a closed manifold)") : std::to_string(r.genus)) << "\n";
     out << "volume       " << fixed(r.volume_mm3) << " mm^3\n";
     const Vec3 s = r.bbox_mm.size();

@@ -72,6 +72,34 @@ std::vector<double> component_volumes(const TriMesh& mesh, const detail::Topolog
   return volume;
 }
 
+/// The components of an oriented mesh that enclose material (a positive volume), largest
+/// first; cavities (negative) are left out.
+std::vector<MeshReport::Solid> separate_solids(const TriMesh& mesh, const detail::Topology& topo) {
+  const std::vector<double> volume = component_volumes(mesh, topo);
+  std::vector<MeshReport::Solid> solid(volume.size());
+  std::vector<bool> seen(volume.size(), false);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto c = static_cast<size_t>(topo.face_component[f]);
+    for (int32_t v : mesh.triangles[f]) {
+      const Vec3 p = mesh.vertices[static_cast<size_t>(v)];
+      Box3& b = solid[c].bbox_mm;
+      if (!seen[c]) b.min = b.max = p;
+      seen[c] = true;
+      b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y), std::min(b.min.z, p.z)};
+      b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y), std::max(b.max.z, p.z)};
+    }
+  }
+  std::vector<MeshReport::Solid> out;
+  for (size_t c = 0; c < volume.size(); ++c)
+    if (volume[c] > 0) {
+      solid[c].volume_mm3 = volume[c];
+      out.push_back(solid[c]);
+    }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const MeshReport::Solid& a, const MeshReport::Solid& b) { return a.volume_mm3 > b.volume_mm3; });
+  return out;
+}
+
 int64_t orient_components(TriMesh& mesh, const detail::Topology& topo) {
   const auto nc = static_cast<size_t>(topo.components);
   const std::vector<double> volume = component_volumes(mesh, topo);
@@ -288,6 +316,7 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     d.zero_volume = true;
     return fail(std::move(check), name);
   }
+  r.solids = separate_solids(mesh, topo);
 
   if (defer) d.self_intersecting_pairs = -1;  // the caller's test
   r.valid = true;

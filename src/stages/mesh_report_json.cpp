@@ -33,6 +33,7 @@ nlohmann::ordered_json mesh_report_object(const MeshReport& r) {
       {"vertices", r.vertices},
       {"triangles", r.triangles},
       {"components", r.components},
+      {"solids", r.solids.size()},
       {"genus", r.genus < 0 ? ordered_json(nullptr) : ordered_json(r.genus)},
       {"volume_mm3", r.volume_mm3},
       {"bbox_mm", {{r.bbox_mm.min.x, r.bbox_mm.min.y, r.bbox_mm.min.z},

@@ -116,6 +116,11 @@ std::vector<Case> cases() {
                  test::write_obj(p, test::append(cube(), test::translated(cube(), {3, 4, 5})));
                },
                {}, 2, "overlap.obj: self-intersections"});
+  c.push_back({"two separate solids", "apart.stl",
+               [](const std::string& p) {
+                 test::write_binary_stl(p, test::append(cube(), test::translated(cube(5), {20, 0, 0})));
+               },
+               {}, 2, "apart.stl: the model is 2 separate solids (10 x 10 x 10 mm and 5 x 5 x 5 mm)"});
   return c;
 }
 

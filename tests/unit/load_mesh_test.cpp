@@ -7,6 +7,7 @@
 
 #include "cgal/surface_ops.h"
 #include "interlock/load_mesh.h"
+#include "interlock/pipeline.h"
 #include "support/fixtures.h"
 
 namespace interlock {
@@ -131,6 +132,9 @@ TEST(LoadMesh, CavityKeepsItsInwardOrientation) {
   EXPECT_EQ(c.report.components, 2);
   EXPECT_EQ(c.report.flipped_components, 0);
   EXPECT_DOUBLE_EQ(c.report.volume_mm3, 64.0 - 8.0);
+  // One solid: the cavity's shell encloses none.
+  ASSERT_EQ(c.report.solids.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.report.solids[0].volume_mm3, 64.0);
   // The same with the cavity wrongly outward: only the cavity is turned.
   c = check(append(make_box({0, 0, 0}, {4, 4, 4}), make_box({1, 1, 1}, {3, 3, 3})));
   ASSERT_TRUE(c.mesh);
@@ -144,6 +148,35 @@ TEST(LoadMesh, SeparateComponentsAreAllowedAndCounted) {
   EXPECT_EQ(c.report.components, 2);
   EXPECT_EQ(c.report.genus, 0);
   EXPECT_DOUBLE_EQ(c.report.volume_mm3, 2.0);
+  EXPECT_EQ(c.report.solids.size(), 2u);
+}
+
+// The separate solids, largest first with their boxes: a box beside a larger one, and a
+// box inside a hollow box's cavity (a ship in a bottle: two solids, one cavity).
+TEST(LoadMesh, SeparateSolidsAreListedLargestFirst) {
+  MeshCheck c = check(append(make_box({5, 0, 0}, {6, 1, 2}), make_box({0, 0, 0}, {3, 1, 1})));
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  ASSERT_EQ(c.report.solids.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.report.solids[0].volume_mm3, 3.0);
+  EXPECT_DOUBLE_EQ(c.report.solids[0].bbox_mm.max.x, 3.0);
+  EXPECT_DOUBLE_EQ(c.report.solids[1].volume_mm3, 2.0);
+  EXPECT_DOUBLE_EQ(c.report.solids[1].bbox_mm.min.x, 5.0);
+  EXPECT_DOUBLE_EQ(c.report.solids[1].bbox_mm.max.z, 2.0);
+  c = check(append(append(make_box({0, 0, 0}, {6, 6, 6}), flipped(make_box({1, 1, 1}, {5, 5, 5}))),
+                   make_box({2, 2, 2}, {3, 3, 3})));
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  EXPECT_EQ(c.report.components, 3);
+  ASSERT_EQ(c.report.solids.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.report.solids[0].volume_mm3, 216.0);
+  EXPECT_DOUBLE_EQ(c.report.solids[1].volume_mm3, 1.0);
+  EXPECT_DOUBLE_EQ(c.report.volume_mm3, 216.0 - 64.0 + 1.0);
+  EXPECT_EQ(separate_solids(c.report), 2u);  // the pipeline refuses it (exit 2)
+  // A speck below kSeparateSolidFraction of the volume is left to the run (the crumb
+  // check drops it): one solid that counts.
+  c = check(append(make_box({0, 0, 0}, {10, 10, 10}), make_box({12, 0, 0}, {12.5, 0.5, 0.5})));
+  ASSERT_TRUE(c.mesh) << c.report.verdict;
+  EXPECT_EQ(c.report.solids.size(), 2u);
+  EXPECT_EQ(separate_solids(c.report), 1u);
 }
 
 TEST(LoadMesh, NonFiniteCoordinatesAreNamed) {
