@@ -88,6 +88,7 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
   // default printer come from the round without a margin, the only one with room).
   const int64_t domain = limited ? std::count(domain_cells.begin(), domain_cells.end(), uint8_t(1)) : 0;
   const double rounds_started = extract.clock->seconds();
+  extract.report_since_s = rounds_started;  // a count's "no layout" says all its rounds' work
   auto set_round = [&](int round) -> Result<std::array<int, 3>> {
     auto volume = build_volume_in_voxels(options.build_volume_mm, r.grid.voxel_size, round < 0 ? 0 : round);
     if (!volume) return volume.error();

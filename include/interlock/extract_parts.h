@@ -67,6 +67,9 @@ struct ExtractOptions {
   int max_restarts = 5000;                    ///< whole restarts before giving up
   double time_limit_s = 20;                   ///< budget in search seconds (search_clock.h)
   SearchClock* clock = nullptr;               ///< where the work is counted (own clock if null)
+  /// The "no layout found in X s" message counts from this reading of `clock` (the part
+  /// count's first round, when make_parts runs several); negative: from this call's start.
+  double report_since_s = -1;
   /// The wall clock's safety net (search_clock.h): the search also stops after this many
   /// times its budget per lane, plus a second, of wall time. 0 = no net (tests that compare
   /// runs under outside load: the counted budget alone stops them).

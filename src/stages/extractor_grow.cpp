@@ -261,7 +261,12 @@ void Extractor::expand(std::vector<CellIndex>& piece, std::vector<uint8_t>& in_p
       }
     retry.clear();
   };
-  while (int64_t(piece.size()) < target) {
+  for (int64_t steps = 0; int64_t(piece.size()) < target; ++steps) {
+    // Out of budget: the attempt ends at its next node anyway (attempt() checks there), so
+    // the growth stops now. One level's candidates are 40 seeds' growths, and on a large
+    // grid (a 3 mm plate at resolution 204, parts of 20,000 cells) one level took 185 s of
+    // a round given 1 s; the budget is still counted work, so this repeats on any machine.
+    if (steps % 32 == 31 && timed_out()) break;
     for (int32_t sl : dirty)
       if (front[size_t(sl)].dirty) refresh(front[size_t(sl)]);
     dirty.clear();

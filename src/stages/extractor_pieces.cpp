@@ -46,7 +46,7 @@ void Extractor::key_candidates(int64_t target, std::vector<Candidate>& out) {
   // depend on d1 only: found once per direction (a scan of the grid, counted).
   std::array<std::vector<std::pair<CellIndex, int>>, 6> seeds_along;
   std::array<bool, 6> scanned{};
-  for (int tries = 0; tries < kKeyTries && int(out.size()) < knobs.key_candidates; ++tries) {
+  for (int tries = 0; tries < kKeyTries && int(out.size()) < knobs.key_candidates && !timed_out(); ++tries) {
     const int d1 = int(rng_.below(6));
     std::vector<std::pair<CellIndex, int>>& seeds = seeds_along[size_t(d1)];
     if (!scanned[size_t(d1)]) {
@@ -141,6 +141,7 @@ void Extractor::next_candidates(const std::vector<Piece>& pieces, int64_t target
   if (int(seeds.size()) > knobs.seeds) seeds.resize(size_t(knobs.seeds));
 
   for (const Seed& seed : seeds) {
+    if (timed_out()) break;  // the attempt ends at its next node (see expand())
     const int d = seed.d;
     std::vector<CellIndex> piece{seed.s};
     std::vector<uint8_t> in_piece(size_t(cells_), 0), forbid(size_t(cells_), 0);

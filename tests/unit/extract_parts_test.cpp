@@ -336,6 +336,26 @@ TEST(ExtractParts, TheBudgetIsWorkSoALoadedMachineGivesTheSameResult) {
   EXPECT_GT(alone2.units(), 0);
 }
 
+// The budget holds inside a level too: one level's candidates are 40 seeds' growths, and
+// on a large grid with large parts (a 3 mm plate at resolution 204: 20,000 cells a part)
+// one level once counted 555 search seconds in a round given 1 s. A plate of 160 x 160 x 2
+// cells in 4 parts with 0.02 s: the search stops within a few growth steps of its budget.
+TEST(ExtractParts, TheBudgetStopsALevelMidway) {
+  ExtractOptions o;
+  o.parts = 4;
+  o.time_limit_s = 0.02;
+  o.lanes = 1;
+  o.wall_cap_factor = 0;  // the counted budget alone
+  SearchClock clock;
+  o.clock = &clock;
+  const std::array<int, 3> dims{160, 160, 2};
+  auto r = extract_parts(dims, box_domain(dims), o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::NoSolution);
+  EXPECT_GE(clock.seconds(), o.time_limit_s);
+  EXPECT_LT(clock.seconds(), 2 * o.time_limit_s);
+}
+
 // The safety net itself: a search that its counted budget would let run for 1000 search
 // seconds stops after about a second of wall time when the net's factor is tiny, and says
 // why (the net's floor is one second, so this takes about that).
