@@ -74,7 +74,7 @@ std::vector<double> component_volumes(const TriMesh& mesh, const detail::Topolog
 
 /// The components of an oriented mesh that enclose material (a positive volume), largest
 /// first; cavities (negative) are left out.
-std::vector<MeshReport::Solid> separate_solids(const TriMesh& mesh, const detail::Topology& topo) {
+std::vector<MeshReport::Solid> list_solids(const TriMesh& mesh, const detail::Topology& topo) {
   const std::vector<double> volume = component_volumes(mesh, topo);
   std::vector<MeshReport::Solid> solid(volume.size());
   std::vector<bool> seen(volume.size(), false);
@@ -316,7 +316,7 @@ MeshCheck check_mesh(RawMesh raw, bool weld_by_position, const std::string& name
     d.zero_volume = true;
     return fail(std::move(check), name);
   }
-  r.solids = separate_solids(mesh, topo);
+  r.solids = list_solids(mesh, topo);
 
   if (defer) d.self_intersecting_pairs = -1;  // the caller's test
   r.valid = true;
