@@ -55,6 +55,7 @@ add_executable(interlock_data_tests
   data/pipeline_models_test.cpp
   data/self_check_test.cpp
   cli/cli_test.cpp
+  cli/verify_command_test.cpp
   cli/hostile_inputs_test.cpp
   cli/summary_text_test.cpp)
 target_link_libraries(interlock_data_tests PRIVATE interlock_test_support interlock_cli interlock_cgal nlohmann_json::nlohmann_json GTest::gtest_main)
