@@ -115,14 +115,14 @@ nlohmann::ordered_json options_object(const PipelineOptions& o) {
           {"csg", csg_method_name(o.csg)}};
 }
 
-nlohmann::ordered_json timings_object(const PipelineResult& r, bool zero) {
+nlohmann::ordered_json timings_object(const PipelineResult& r) {
   nlohmann::ordered_json timings = nlohmann::ordered_json::object();
   double total = 0;
   for (const StageTime& t : r.timings) {
-    timings[t.stage] = zero ? 0.0 : timings.value(t.stage, 0.0) + t.seconds;  // a stage run twice adds up
+    timings[t.stage] = timings.value(t.stage, 0.0) + t.seconds;  // a stage run twice adds up
     total += t.seconds;
   }
-  timings["total"] = zero ? 0.0 : total;
+  timings["total"] = total;
   return timings;
 }
 
@@ -247,7 +247,7 @@ std::string assembly_document(const PipelineResult& r, const PipelineOptions& o)
   j["options"] = options_object(o);
   j["verified"] = r.whole ? ordered_json(nullptr) : ordered_json(r.verification.ok);
   j["geometry"] = geometry_object(r);
-  j["timings_s"] = timings_object(r, o.reproducible);
+  if (o.write_timings) j["timings_s"] = timings_object(r);
   // One top-level field per line, each value compact: diffable, and the labels stay short.
   std::string text = "{\n";
   size_t i = 0;
@@ -309,7 +309,7 @@ std::string pipeline_report_json(const PipelineResult& r, const PipelineOptions&
       {"assembly_steps", steps_array(r)},
       {"geometry", geometry_object(r)},
       {"output", o.output_dir.empty() || !r.written ? ordered_json(nullptr) : ordered_json(o.output_dir)},
-      {"timings_s", timings_object(r, false)},
+      {"timings_s", timings_object(r)},
       {"peak_rss_kib", r.peak_rss_kib},
       {"warnings", r.warnings},
   };

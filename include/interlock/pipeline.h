@@ -48,7 +48,10 @@ struct PipelineOptions {
   CsgMethod csg = CsgMethod::Auto;
   std::string output_dir;            ///< -o: where the parts and assembly.json go; empty = write nothing
   bool force = false;                ///< replace an existing output folder (after success)
-  bool reproducible = false;         ///< timings in assembly.json written as 0 (byte-identical folders)
+  /// Wall seconds per stage in assembly.json (`timings_s`). Off by default: they are the one
+  /// thing a run cannot repeat, and the same input, options and seed give byte-identical
+  /// folders without them. The run report (stdout, --json) always has them.
+  bool write_timings = false;
   /// No --parts: the smallest part count from a lower bound up to max_auto_parts for which
   /// every part fits the build volume (extraction.parts is then ignored).
   bool auto_parts = false;

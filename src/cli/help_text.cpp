@@ -132,7 +132,8 @@ OPTIONS
         "disassembly" that takes them out one by one along their removal directions),
         preview.png (the parts drawn apart along their removal directions, 960 x 720) and
         assembly.json (the voxel layout, removal directions, per-part volume and bounding
-        box, the input's SHA-256, every option, timings). The folder is written under a
+        box, the input's SHA-256, every option; no timings, see --timings). The same
+        input, options and seed give byte-identical folders. The folder is written under a
         temporary name and renamed when complete: a failed run leaves nothing behind.
         Missing parent folders are made.
         Without -o the whole run is made and checked, and nothing is written.
@@ -140,9 +141,14 @@ OPTIONS
     --force
         Replace DIR if it exists (only after the new folder is complete).
 
+    --timings
+        Also write the wall seconds of every stage into assembly.json ("timings_s"). They
+        differ from run to run, so the folders do too; the run's report (stdout, --json)
+        has them either way.
+
     --reproducible
-        Write 0 for the timings in assembly.json, so that the same input, options and
-        seed give byte-identical output folders (the STL files always are).
+        The default: accepted so that scripts which pass it keep working. It cannot be
+        given with --timings.
 
     --clearance MM
         The total gap between two mating faces. Each part gives up half of it on every

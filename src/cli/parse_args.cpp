@@ -21,6 +21,7 @@ struct Parser {
   bool no_repair = false;
   bool no_deform = false;
   bool no_seams = false;
+  bool reproducible = false;  // the default since timings left assembly.json; kept for scripts
   std::string build_volume;
   std::string printer;
   double margin = kDefaultMarginMm;
@@ -62,7 +63,8 @@ struct Parser {
     app.add_option("--csg", csg);
     app.add_option("-o,--output", p.output_dir);
     app.add_flag("--force", p.force);
-    app.add_flag("--reproducible", p.reproducible);
+    app.add_flag("--reproducible", reproducible);
+    app.add_flag("--timings", p.write_timings);
     app.add_option("--dump-dir", p.dump_dir);
     app.add_option("input", p.input);
   }
@@ -209,6 +211,8 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   po.load.repair = !p.no_repair;
   po.deform.enabled = !p.no_deform;
   po.seams.enabled = !p.no_seams;
+  if (p.reproducible && po.write_timings)
+    return bad("give --timings or --reproducible, not both (timings in assembly.json make every run's folder different)");
   if (po.grid.resolution < 2 || po.grid.resolution > 1000) return bad("--resolution must be between 2 and 1000");
   if (!(po.grid.voxel_size_mm >= 0) || !std::isfinite(po.grid.voxel_size_mm))
     return bad("--voxel-size must be a positive number of mm");

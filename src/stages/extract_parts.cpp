@@ -302,7 +302,7 @@ Result<ExtractResult> extract_parts(const std::array<int, 3>& dims, const std::v
   clock.add(units);
   char took[32];
   // The counted seconds, not the wall clock's: the message lands in assembly.json's
-  // part-count log, which --reproducible keeps byte-identical. With report_since_s, all
+  // part-count log, which must be byte-identical from run to run. With report_since_s, all
   // of the count's rounds (a 5 s count said "1.1 s", its last round's).
   if (options.report_since_s >= 0) spent = clock.seconds() - options.report_since_s;
   std::snprintf(took, sizeof took, "%.1f", spent);

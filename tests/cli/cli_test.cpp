@@ -36,7 +36,7 @@ TEST(Cli, HelpDocumentsEveryOptionAndTheExitCodes) {
 TEST(Cli, UsageErrorsExitWith1) {
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"--frobnicate", "x.stl"}, {}, {"--unit", "furlong", "x.stl"}, {"--scale", "-2", "x.stl"},
-           {"--scale", "nan", "x.stl"}, {"a.stl", "b.stl"}}) {
+           {"--scale", "nan", "x.stl"}, {"a.stl", "b.stl"}, {"x.stl", "--timings", "--reproducible"}}) {
     test::CommandResult r = run_interlock(args);
     EXPECT_EQ(r.exit_code, 1) << (args.empty() ? "" : args[0]) << ": " << r.err;
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
@@ -279,7 +279,7 @@ TEST(Cli, AutomaticPartCountIsTheSmallestThatFits) {
     for (int a = 0; a < 3; ++a)
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
   EXPECT_NE(r.out.find("part count   automatic: resolution 12: 2"), std::string::npos) << r.out;
-  EXPECT_FALSE(j["timings_s"].contains("earlier grids"));  // --resolution: one grid
+  EXPECT_EQ(r.out.find("earlier grids"), std::string::npos) << r.out;  // --resolution: one grid
   // With --voxel-size the counts name the grid's own voxels along the longest side, not
   // --resolution's default 12.
   r = run_interlock({d.file("bar.stl"), "--voxel-size", "9", "--json"});
@@ -447,7 +447,15 @@ TEST(Cli, OutputFolderIsWrittenWholeOrNotAtAll) {
   EXPECT_EQ(j["clearance_mm"], 0.2);
   EXPECT_EQ(j["input"]["sha256"].get<std::string>().size(), 64u);
   EXPECT_GT(j["parts"][0]["volume_mm3"].get<double>(), 0);
-  EXPECT_GT(j["timings_s"]["csg"].get<double>(), 0);
+  // No wall times in the folder unless --timings: the same run gives the same bytes.
+  EXPECT_FALSE(j.contains("timings_s"));
+  const auto bytes_of = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string first = bytes_of(d.file("out/assembly.json"));
   // An existing folder is kept unless --force; with --force it is replaced.
   test::write_text(d.file("out/mine.txt"), "keep");
   r = with({"-o", d.file("out"), "--parts", "4"});
@@ -458,10 +466,11 @@ TEST(Cli, OutputFolderIsWrittenWholeOrNotAtAll) {
   r = with({"-o", d.file("out"), "--force", "--parts", "30", "--time-limit", "1"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_TRUE(std::filesystem::exists(d.file("out/mine.txt")));
-  r = with({"-o", d.file("out"), "--force", "--parts", "4"});
+  r = with({"-o", d.file("out"), "--force", "--parts", "4", "--reproducible"});  // still accepted: the default
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(std::filesystem::exists(d.file("out/mine.txt")));
   EXPECT_TRUE(std::filesystem::exists(d.file("out/part_04.stl")));
+  EXPECT_TRUE(bytes_of(d.file("out/assembly.json")) == first) << "the same run wrote another assembly.json";
   // A failed run into a new folder creates nothing.
   r = with({"-o", d.file("new"), "--parts", "30", "--time-limit", "1"});
   EXPECT_EQ(r.exit_code, 3);

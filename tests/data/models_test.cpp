@@ -161,7 +161,8 @@ TEST(SharedModels, AutomaticCountTriesAFinerGridForAThinModel) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
   test::TempDir d;
-  test::CommandResult r = test::run_interlock({dir + "/models/fertility.off", "--longest", "200", "-o", d.file("out")});
+  test::CommandResult r =
+      test::run_interlock({dir + "/models/fertility.off", "--longest", "200", "-o", d.file("out"), "--timings"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The report lists the counts of every grid tried, the coarse one's first.
   EXPECT_NE(r.out.find("part count   automatic: resolution 12: 2 (no)"), std::string::npos) << r.out;
@@ -172,7 +173,8 @@ TEST(SharedModels, AutomaticCountTriesAFinerGridForAThinModel) {
   EXPECT_NE(j["part_count"]["tried"].front()["outcome"], "ok");
   EXPECT_EQ(j["part_count"]["tried"].back()["resolution"], 18);
   EXPECT_EQ(j["part_count"]["tried"].back()["outcome"], "ok");
-  // The grid of 12's time is in the timings, first, so that they add up to the run.
+  // The grid of 12's time is in the timings (--timings), first, so that they add up to the run.
+  ASSERT_TRUE(j.contains("timings_s"));
   ASSERT_TRUE(j["timings_s"].contains("earlier grids")) << j["timings_s"].dump();
   EXPECT_GT(j["timings_s"]["earlier grids"].get<double>(), 0);
   EXPECT_NE(r.out.find("time         earlier grids "), std::string::npos) << r.out;

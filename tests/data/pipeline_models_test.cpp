@@ -204,7 +204,6 @@ TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
   test::TempDir tmp;
   PipelineOptions p = options_for(dir + "/models/duck.obj", kSmallModels[0]);
-  p.reproducible = true;
   for (const char* out : {"a", "b"}) {
     p.output_dir = tmp.file(out);
     auto run = run_pipeline(p);

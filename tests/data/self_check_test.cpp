@@ -46,7 +46,6 @@ TEST(SelfCheckBeside, GivesTheFoldersOfTheTestInTheLoad) {
     p.grid.resolution = 11;
     p.extraction.parts = 6;
     p.build_volume_mm = {190, 190, 190};
-    p.reproducible = true;
     std::vector<PipelineResult> runs;
     for (const bool beside : {true, false}) {
       p.self_check_beside = beside;
