@@ -449,13 +449,7 @@ TEST(Cli, OutputFolderIsWrittenWholeOrNotAtAll) {
   EXPECT_GT(j["parts"][0]["volume_mm3"].get<double>(), 0);
   // No wall times in the folder unless --timings: the same run gives the same bytes.
   EXPECT_FALSE(j.contains("timings_s"));
-  const auto bytes_of = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  const std::string first = bytes_of(d.file("out/assembly.json"));
+  const std::string first = test::read_file(d.file("out/assembly.json"));
   // An existing folder is kept unless --force; with --force it is replaced.
   test::write_text(d.file("out/mine.txt"), "keep");
   r = with({"-o", d.file("out"), "--parts", "4"});
@@ -470,7 +464,7 @@ TEST(Cli, OutputFolderIsWrittenWholeOrNotAtAll) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(std::filesystem::exists(d.file("out/mine.txt")));
   EXPECT_TRUE(std::filesystem::exists(d.file("out/part_04.stl")));
-  EXPECT_TRUE(bytes_of(d.file("out/assembly.json")) == first) << "the same run wrote another assembly.json";
+  EXPECT_TRUE(test::read_file(d.file("out/assembly.json")) == first) << "the same run wrote another assembly.json";
   // A failed run into a new folder creates nothing.
   r = with({"-o", d.file("new"), "--parts", "30", "--time-limit", "1"});
   EXPECT_EQ(r.exit_code, 3);

@@ -33,8 +33,7 @@ RawMesh cube(double s = 10) { return test::make_box({0, 0, 0}, {s, s, s}); }
 std::string binary_stl_bytes(const RawMesh& m) {
   test::TempDir d;
   test::write_binary_stl(d.file("x.stl"), m);
-  std::ifstream in(d.file("x.stl"), std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return test::read_file(d.file("x.stl"));
 }
 
 void write_bytes(const std::string& path, const std::string& bytes) {

@@ -34,11 +34,6 @@ void PrintTo(const EndToEndCase& c, std::ostream* os) { *os << c.file; }
 
 constexpr EndToEndCase kSmallModels[] = {{"duck.obj", 11, 6}, {"max_planck.obj", 11, 10}, {"vase.obj", 12, 6}};
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 PipelineOptions options_for(const std::string& path, const EndToEndCase& c) {
   PipelineOptions p;
   p.input = path;
@@ -137,7 +132,7 @@ TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
     for (const CutPart& c : r.cut.parts) triangles += int64_t(c.mesh.triangles.size());
     EXPECT_EQ(glb.report.triangles, triangles);
     EXPECT_NEAR(glb.report.volume_mm3 * 1e9, r.cut.parts_volume_mm3, 1e-3 * r.cut.parts_volume_mm3);  // m^3 -> mm^3
-    const std::string bytes = slurp(p.output_dir + "/assembly.glb");
+    const std::string bytes = test::read_file(p.output_dir + "/assembly.glb");
     uint32_t json_length = 0;
     std::memcpy(&json_length, bytes.data() + 12, 4);
     const auto j = nlohmann::json::parse(bytes.substr(20, json_length));
@@ -161,7 +156,7 @@ TEST_P(EndToEnd, OutputVerifiesAndEveryPartIsACleanFittingSolid) {
   }
   // preview.png: a PNG of 960 x 720.
   {
-    const std::string png = slurp(p.output_dir + "/preview.png");
+    const std::string png = test::read_file(p.output_dir + "/preview.png");
     ASSERT_GT(png.size(), 33u);
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     auto be = [&](size_t at) {
@@ -221,7 +216,7 @@ TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
   ASSERT_EQ(names.size(), 16u);  // six parts, six in print pose, parts.3mf, assembly.glb/json, preview.png
   EXPECT_EQ(files_in(tmp.file("b")), names);
   for (const std::string& n : names)
-    EXPECT_TRUE(slurp(tmp.file("a/" + n)) == slurp(tmp.file("b/" + n))) << n << " differs";
+    EXPECT_TRUE(test::read_file(tmp.file("a/" + n)) == test::read_file(tmp.file("b/" + n))) << n << " differs";
 }
 
 // Table 1's rabbit (200 mm, grid 16, 16 parts in 89 mm), seed 6: the first parts found cut

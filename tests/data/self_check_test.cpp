@@ -17,11 +17,6 @@
 namespace interlock {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 std::vector<std::string> files_in(const std::string& root) {
   std::vector<std::string> found;
   for (const auto& e : std::filesystem::recursive_directory_iterator(root))
@@ -66,7 +61,7 @@ TEST(SelfCheckBeside, GivesTheFoldersOfTheTestInTheLoad) {
     ASSERT_FALSE(names.empty());
     EXPECT_EQ(files_in(tmp.file("in_load")), names);
     for (const std::string& n : names)
-      EXPECT_TRUE(slurp(tmp.file("beside/" + n)) == slurp(tmp.file("in_load/" + n))) << n << " differs";
+      EXPECT_TRUE(test::read_file(tmp.file("beside/" + n)) == test::read_file(tmp.file("in_load/" + n))) << n << " differs";
   }
 }
 

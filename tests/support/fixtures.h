@@ -73,6 +73,8 @@ void write_obj(const std::string& path, const RawMesh& m);
 void write_off(const std::string& path, const RawMesh& m);
 void write_ply(const std::string& path, const RawMesh& m, bool binary);
 void write_text(const std::string& path, const std::string& text);
+/// The file's bytes (empty when it cannot be read).
+std::string read_file(const std::string& path);
 
 /// A fresh empty directory under the system temp dir, removed by the destructor.
 class TempDir {
