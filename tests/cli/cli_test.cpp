@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <utility>
 
 #include "cli/parse_args.h"
 #include "cli/print_report.h"
@@ -532,8 +533,12 @@ TEST(Cli, NoSolutionExitsWith3AndAHint) {
   // The automatic count over the finer grids: one line, each grid's end, the advice once.
   // At 20 mm the two-voxel margin round has no room on the coarse grid: it used to end the
   // margin rounds with no parts, and the seam stage then read an empty layout (a crash).
-  for (const char* volume : {"30x30x30", "20x20x20"}) {
+  // The message says how far the model is from fitting: the torus's 104 mm over the side.
+  for (const auto& [volume, far] : {std::pair{"30x30x30", "up to 3.5 times the build volume's (104 mm against 30 mm)"},
+                                    std::pair{"20x20x20", "up to 5.2 times the build volume's (104 mm against 20 mm)"}}) {
     r = run_interlock({d.file("t.stl"), "--build-volume", volume, "--margin", "0", "--time-limit", "1", "-q"});
+    EXPECT_NE(r.err.find(std::string("; the model's sides are ") + far + "; try a larger build volume"), std::string::npos)
+        << r.err;
     EXPECT_EQ(r.exit_code, 3) << volume << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     for (const char* grid : {"resolution 12: ", "resolution 18: ", "resolution 24: "})
