@@ -2,9 +2,12 @@
 // volumes, cells no part can hold two of), the counts it climbs through, the thin-wall
 // grid, and the closest attempt it reports.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
+#include "interlock/format_mm.h"
 #include "interlock/part_count_bound.h"
 #include "interlock/pipeline.h"
 
@@ -24,6 +27,31 @@ std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& 
   return "the closest: " + n + " parts at resolution " + res + " left " + std::to_string(best->unattached) +
          (best->unattached == 1 ? " voxel" : " voxels") + " unattached (--parts " + n + " --resolution " + res +
          " with a longer --time-limit may split it)";
+}
+
+namespace {
+
+/// The model's box sides and the build volume's, each sorted: a part is turned so that its
+/// longest side lies along the volume's longest (fits_build_volume).
+std::array<std::array<double, 3>, 2> sorted_sides(const Vec3& size, const std::array<double, 3>& volume) {
+  std::array<double, 3> e{size.x, size.y, size.z}, w = volume;
+  std::sort(e.begin(), e.end());
+  std::sort(w.begin(), w.end());
+  return {e, w};
+}
+
+}  // namespace
+
+std::string size_over_volume_note(const Vec3& size, const std::array<double, 3>& volume) {
+  const auto [e, w] = sorted_sides(size, volume);
+  size_t worst = 0;
+  for (size_t a = 1; a < 3; ++a)
+    if (e[a] * w[worst] > e[worst] * w[a]) worst = a;
+  if (!(e[worst] > 0 && w[worst] > 0)) return "";
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.1f", e[worst] / w[worst]);
+  return std::string("the model's sides are up to ") + ratio + " times the build volume's (" +
+         format_mm(std::round(e[worst] * 10) / 10) + " mm against " + format_mm(std::round(w[worst] * 10) / 10) + " mm)";
 }
 
 int thin_wall_resolution(double longest_mm, double volume_mm3, double area_mm2) {
@@ -52,10 +80,7 @@ int smallest_part_count(const PipelineResult& r, const PipelineOptions& options)
   // A lower bound: the parts' boxes must cover the model's, so at least the ratio of the
   // volumes of the two boxes (sorted sides against sorted limits), and 2.
   if (options.build_volume_mm[0] <= 0) return options.extraction.parts;  // no limit: the default count
-  const Vec3 s = r.input.bbox_mm.size();
-  std::array<double, 3> e{s.x, s.y, s.z}, w = options.build_volume_mm;
-  std::sort(e.begin(), e.end());
-  std::sort(w.begin(), w.end());
+  const auto [e, w] = sorted_sides(r.input.bbox_mm.size(), options.build_volume_mm);
   double ratio = 1;
   for (int a = 0; a < 3; ++a) ratio *= std::max(1.0, e[size_t(a)] / w[size_t(a)]);
   return std::clamp(int(std::ceil(ratio - 1e-9)), 2, options.max_auto_parts);

@@ -64,33 +64,16 @@ struct GridLog {
   /// Set for the closest attempt's second try: only its count, with all the time given and
   /// the seeds after its sets of parts.
   std::optional<PipelineResult::CountTried> again;
-  double longest_mm = 0, volume_mm3 = 0, area_mm2 = 0;  ///< the loaded model's (for the thin-wall grid)
-  Vec3 size_mm{0, 0, 0};                                 ///< the loaded model's box (for the message)
+  /// The loaded model's box (the thin-wall grid, the error line), volume and area (the
+  /// thin-wall grid).
+  Vec3 size_mm{0, 0, 0};
+  double volume_mm3 = 0, area_mm2 = 0;
 };
 Result<PipelineResult> run_pipeline_once(const PipelineOptions& options, const StageCallback& on_stage,
                                          GridLog* log = nullptr);
 }
 
 namespace {
-
-/// "; the model's sides are up to 2.5 times the build volume's (420 mm against 170 mm)":
-/// how far the model is from fitting, its sides and the volume's paired longest to longest
-/// (as fits_build_volume turns a part); empty without a model size. Every shared model at
-/// 420 mm into 170 mm (2.5 times) found no parts but Max Planck and the Rabbit (README,
-/// "What it does not do well yet"): the user reads there why a larger volume helps.
-std::string size_over_volume(const Vec3& size, const std::array<double, 3>& volume) {
-  std::array<double, 3> m{size.x, size.y, size.z}, v = volume;
-  std::sort(m.begin(), m.end());
-  std::sort(v.begin(), v.end());
-  size_t worst = 0;
-  for (size_t a = 1; a < 3; ++a)
-    if (m[a] * v[worst] > m[worst] * v[a]) worst = a;
-  if (!(m[worst] > 0 && v[worst] > 0)) return {};
-  char ratio[32];
-  std::snprintf(ratio, sizeof ratio, "%.1f", m[worst] / v[worst]);
-  return std::string("; the model's sides are up to ") + ratio + " times the build volume's (" +
-         format_mm(std::round(m[worst] * 10) / 10) + " mm against " + format_mm(std::round(v[worst] * 10) / 10) + " mm)";
-}
 
 /// run_pipeline with the search clock set.
 Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const StageCallback& on_stage) {
@@ -126,7 +109,8 @@ Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const 
     } else {
       // The thin-wall grid, when finer than the last: it gets all the time left, less the
       // held share when an attempt came close enough for its second try.
-      o.grid.resolution = thin_wall_resolution(log.longest_mm, log.volume_mm3, log.area_mm2);
+      o.grid.resolution = thin_wall_resolution(std::max({log.size_mm.x, log.size_mm.y, log.size_mm.z}), log.volume_mm3,
+                                                log.area_mm2);
       if (o.grid.resolution <= last_resolution) break;
       share = std::max(time_left() - (close_attempt() ? held : 0.0), 0.05 * limit);
     }
@@ -175,7 +159,7 @@ Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const 
   return make_error(ErrorCode::NoSolution,
                     std::string(fit ? "no part count fits the build volume" : "no interlocking layout") +
                         " on any grid tried (" + why + ")" + (closest.empty() ? "" : "; " + closest) +
-                        (fit ? size_over_volume(log.size_mm, options.build_volume_mm) : "") + "; try " +
+                        (fit ? "; " + size_over_volume_note(log.size_mm, options.build_volume_mm) : "") + "; try " +
                         (fit ? "a larger build volume (--printer, --build-volume) or a smaller --margin, "
                              : "fewer parts (--parts), a larger --group-size, ") +
                         "a longer --time-limit, or another --seed");
@@ -271,9 +255,7 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
     return *self_check.clean;
   };
   if (log) {
-    const Vec3 s = r.input.bbox_mm.size();
-    log->longest_mm = std::max({s.x, s.y, s.z});
-    log->size_mm = s;
+    log->size_mm = r.input.bbox_mm.size();
     log->volume_mm3 = r.input.volume_mm3;
     log->area_mm2 = surface_area(loaded.mesh);
   }

@@ -9,6 +9,7 @@
 // PipelineResult at the end.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -271,6 +272,12 @@ const PipelineResult::CountTried* closest_attempt(const std::vector<PipelineResu
 /// closest: 27 parts at resolution 12 left 1 voxel unattached (--parts 27 --resolution 12
 /// with a longer --time-limit may split it)". Empty when no attempt got that far.
 std::string closest_attempt_note(const std::vector<PipelineResult::CountTried>& tried);
+/// When no count fits on any grid: how far the model is from fitting, for the error line:
+/// "the model's sides are up to 2.5 times the build volume's (420 mm against 170 mm)", the
+/// worst of its box's sides over the volume's, both sorted (a part is turned to fit). At
+/// 420 mm into 170 mm 25 of 28 runs of the shared models found no parts (README, "What it
+/// does not do well yet"). Empty without a size or a volume.
+std::string size_over_volume_note(const Vec3& size, const std::array<double, 3>& volume);
 /// With the automatic part count and grid, --time-limit / this is held back from the
 /// grids' shares for a second try of the closest attempt, when its attachment left at most
 /// kRoomVoxels (with the seeds after its sets of parts). The pumpkin at 300 mm into the

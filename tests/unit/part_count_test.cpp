@@ -156,5 +156,17 @@ TEST(PartCount, TheClosestAttemptIsTheOneThatLeftFewestVoxels) {
   EXPECT_EQ(closest_attempt_note({}), "");
 }
 
+// How far a model is from fitting pairs the sorted sides: a 300 x 100 x 70 mm model into a
+// 200 x 50 x 280 mm volume misses most on its shortest side (70 against 50), not on its
+// longest (300 against 280) nor axis by axis (100 against 50).
+TEST(PartCount, HowFarTheModelIsFromFittingPairsTheSortedSides) {
+  EXPECT_EQ(size_over_volume_note({300, 100, 70}, {200, 50, 280}),
+            "the model's sides are up to 1.4 times the build volume's (70 mm against 50 mm)");
+  EXPECT_EQ(size_over_volume_note({420, 390, 330}, {170, 170, 170}),
+            "the model's sides are up to 2.5 times the build volume's (420 mm against 170 mm)");
+  EXPECT_EQ(size_over_volume_note({0, 0, 0}, {170, 170, 170}), "");
+  EXPECT_EQ(size_over_volume_note({100, 100, 100}, {0, 0, 0}), "");
+}
+
 }  // namespace
 }  // namespace interlock
