@@ -345,7 +345,10 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
   beside.loops = &saliency_loops;
   // The load's self-intersection test first, when the load left it (run_pipeline_once).
   std::future<void> self_checked = self_check.done.get_future();
-  std::future<MeshSaliency> saliency_job = std::async(std::launch::async, [&r, beside, &saliency_loops, &self_check] {
+  // With one worker (--threads 1) the job runs here and now, before the deformation.
+  const bool one_worker = worker_count() <= 1;
+  std::future<MeshSaliency> saliency_job = std::async(one_worker ? std::launch::deferred : std::launch::async,
+                                                      [&r, beside, &saliency_loops, &self_check] {
     struct Finish {
       SharedLoops& loops;
       ~Finish() { loops.finish(); }
@@ -361,6 +364,7 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
     self_check.done.set_value();
     return compute_mesh_saliency(r.input_mesh, beside);
   });
+  if (one_worker) saliency_job.wait();
   // CGAL's isotropic remeshing can fold a coarse input at a sharp crease (Table 1's
   // low-poly rabbit): where remeshing the folded cells again does not mend it, the same
   // grid is deformed again on split edges, which cannot fold, before another placement is

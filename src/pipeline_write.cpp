@@ -6,6 +6,7 @@
 
 #include "detail/sha256.h"
 #include "interlock/output_folder.h"
+#include "interlock/parallel.h"
 #include "interlock/pipeline.h"
 #include "interlock/render_preview.h"
 #include "io/three_mf.h"
@@ -27,7 +28,8 @@ Status write_outputs(PipelineResult& r, const PipelineOptions& options, const st
       objects.push_back({file.substr(0, file.rfind('.')), r.print_poses[size_t(k - 1)].mesh,
                          r.plates.parts[size_t(k - 1)].offset});
     }
-    auto plates_file = std::async(std::launch::async, [&objects] { return io::three_mf_bytes(objects); });
+    auto plates_file = std::async(worker_count() > 1 ? std::launch::async : std::launch::deferred,
+                                  [&objects] { return io::three_mf_bytes(objects); });
     if (auto sha = detail::sha256_file(options.input)) r.input_sha256 = *sha;
     r.peak_rss_kib = peak_rss_kib();
     std::vector<OutputFile> files;

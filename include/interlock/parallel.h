@@ -14,13 +14,42 @@
 #include <type_traits>
 #include <vector>
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 namespace interlock {
 
-/// Worker threads to use: the hardware's, at most 8, at least 1.
-inline unsigned worker_count() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return std::clamp(n, 1u, 8u);
+namespace detail {
+/// The limit set_worker_count() gave (0: none).
+inline std::atomic<unsigned>& worker_limit() {
+  static std::atomic<unsigned> limit{0};
+  return limit;
 }
+/// The cores this process may run on (its CPU affinity, which `taskset` and container
+/// cpusets narrow), or the hardware's count where that cannot be read.
+inline unsigned available_cores() {
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return unsigned(CPU_COUNT(&set));
+#endif
+  return std::thread::hardware_concurrency();
+}
+}  // namespace detail
+
+/// Worker threads to use: set_worker_count()'s number, or else the cores this process may
+/// run on, at most 8; at least 1. Every result is the same with any count (each loop item
+/// does the same work and writes only its own slot; see parallel_for): the count changes
+/// only how long a run takes.
+inline unsigned worker_count() {
+  if (const unsigned n = detail::worker_limit().load(std::memory_order_relaxed)) return n;
+  return std::clamp(detail::available_cores(), 1u, 8u);
+}
+
+/// At most `n` threads doing the work at once from now on (`--threads`); 0 restores the
+/// default. With 1 the run does everything on its own thread, one step after another.
+inline void set_worker_count(unsigned n) { detail::worker_limit().store(n, std::memory_order_relaxed); }
 
 namespace detail {
 

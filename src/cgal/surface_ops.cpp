@@ -22,6 +22,8 @@
 #include <vector>
 #include <tuple>
 
+#include "interlock/parallel.h"
+
 namespace interlock::cgal {
 namespace {
 
@@ -134,12 +136,12 @@ Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t sp
       failure[k] = e.what();
     }
   };
-  if (halves.size() == 2) {
+  if (halves.size() == 2 && worker_count() > 1) {
     std::thread other(run, 1);
     run(0);
     other.join();
   } else {
-    run(0);
+    for (size_t k = 0; k < halves.size(); ++k) run(k);
   }
   for (const std::string& f : failure)
     if (!f.empty()) return make_error(ErrorCode::GeometryFailure, "self-intersection check failed: " + f);

@@ -231,6 +231,12 @@ OPTIONS
         second of wall clock (4 times per lane; its two lanes share the cores): a safety
         net for a far slower machine; then the message says so.
 
+    --threads N
+        At most N threads working at once, 1 to 64; with 1 every step runs on the run's
+        own thread, one after another. Default: the cores the process may run on (its CPU
+        affinity, which taskset and container cpusets narrow), at most 8. The output
+        folder is the same byte for byte with any N: only the wall time changes.
+
     --dump-dir DIR
         Write files a person can open: voxels_before.ply and voxels.ply (one coloured cube
         per voxel: full green, internal light green, boundary orange, tiny blue,

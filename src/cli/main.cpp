@@ -9,6 +9,7 @@
 #include "cli/verify_command.h"
 #include "interlock/load_mesh.h"
 #include "interlock/mesh_report_json.h"
+#include "interlock/parallel.h"
 #include "interlock/pipeline.h"
 #include "interlock/timer.h"
 
@@ -41,6 +42,7 @@ int run(int argc, char** argv) {
     return exit_code(parsed.error().code);
   }
   const cli::CliOptions& opts = parsed.value();
+  if (opts.threads > 0) set_worker_count(opts.threads);
   if (opts.help) {
     std::cout << cli::help_text();
     return 0;

@@ -27,6 +27,7 @@ struct Parser {
   double margin = kDefaultMarginMm;
   std::string csg = "auto";
   std::string seed;  // read by parse_seed: CLI11 wraps "-5" and clamps 2^64 silently
+  std::string threads;  // read like the seed: digits only
 
   Parser() {
     app.set_help_flag();  // our own --help text, see help_text.cpp
@@ -66,6 +67,7 @@ struct Parser {
     app.add_flag("--reproducible", reproducible);
     app.add_flag("--timings", p.write_timings);
     app.add_option("--dump-dir", p.dump_dir);
+    app.add_option("--threads", threads);
     app.add_option("input", p.input);
   }
 };
@@ -204,6 +206,12 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
     const auto seed = parse_seed(p.seed);
     if (!seed) return bad("--seed must be a whole number from 0 to 18446744073709551615 (got '" + p.seed + "')");
     po.grid.seed = *seed;
+  }
+  if (p.app.count("--threads")) {
+    const auto n = parse_seed(p.threads);
+    if (!n || *n < 1 || *n > kMaxThreads)
+      return bad("--threads must be a whole number from 1 to " + std::to_string(kMaxThreads) + " (got '" + p.threads + "')");
+    opts.threads = unsigned(*n);
   }
   if (!std::isfinite(po.load.scale) || po.load.scale <= 0) return bad("--scale must be a positive finite number");
   if (!std::isfinite(po.load.fit_longest_mm) || po.load.fit_longest_mm < 0)

@@ -13,6 +13,9 @@
 
 namespace interlock::cli {
 
+/// The most --threads accepts.
+constexpr unsigned kMaxThreads = 64;
+
 struct CliOptions {
   bool help = false;
   bool version = false;
@@ -20,6 +23,7 @@ struct CliOptions {
   bool json = false;   ///< report as JSON on stdout
   bool quiet = false;  ///< no warnings or progress on stderr
   bool list_printers = false;  ///< --printer list: print the presets and stop
+  unsigned threads = 0;        ///< --threads: at most this many threads at once (0: the default)
   PipelineOptions pipeline;  ///< input path and every stage's options
 };
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "cgal/surface_ops.h"
+#include "interlock/parallel.h"
 #include "interlock/timer.h"
 #include "detail/ray_parity.h"
 #include "detail/split_long_edges.h"
@@ -445,20 +446,27 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
       if (keep) to_check.push_back(f);
     }
   }
-  // The two checks are independent and read-only: run them side by side.
+  // The two checks are independent and read-only: run them side by side (with one worker,
+  // one after the other).
   bool folded = false;
-  std::thread distance([&] {
+  auto measure = [&] {
     rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points);
     if (rep.max_displacement_mm < 1e-9 * h)
       rep.max_displacement_mm = std::max(rep.max_displacement_mm, cgal::max_distance_to_surface(input, projected_points));
-  });
-  try {
-    folded = !to_check.empty() && checker->any_intersection(to_check);
-  } catch (...) {
+  };
+  if (worker_count() > 1) {
+    std::thread distance(measure);
+    try {
+      folded = !to_check.empty() && checker->any_intersection(to_check);
+    } catch (...) {
+      distance.join();
+      throw;
+    }
     distance.join();
-    throw;
+  } else {
+    measure();
+    folded = !to_check.empty() && checker->any_intersection(to_check);
   }
-  distance.join();
   if (folded)
     return make_error(ErrorCode::GeometryFailure,
                       "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)");

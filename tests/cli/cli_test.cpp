@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <utility>
@@ -367,6 +368,37 @@ TEST(Cli, TheDefaultTimeLimitHoldsBackAFifthWhenCountAndGridAreAutomatic) {
   EXPECT_EQ(limit({"m.stl", "--resolution", "12"}), kDefaultTimeLimitS);
   EXPECT_EQ(limit({"m.stl", "--voxel-size", "5"}), kDefaultTimeLimitS);
   EXPECT_EQ(limit({"m.stl", "--time-limit", "30"}), 30.0);
+}
+
+TEST(Cli, TheThreadCountChangesNoByteOfTheFolder) {
+  // Every step's result is the same on any number of threads (the search's lanes are kept
+  // by counted work, loops write only their own slots): one thread, two, and the default
+  // write the same folder. The torus's run deforms, searches, attaches, refines seams and
+  // cuts, so each of the threaded steps is in it.
+  test::TempDir d;
+  test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
+  const std::vector<std::string> base = {d.file("t.stl"), "--resolution", "16", "--seed", "3", "--parts", "4"};
+  std::vector<std::map<std::string, std::string>> folders;
+  for (const char* threads : {"1", "2", ""}) {
+    std::vector<std::string> a = base;
+    const std::string out = d.file(std::string("out") + threads);
+    a.insert(a.end(), {"-o", out});
+    if (*threads) a.insert(a.end(), {"--threads", threads});
+    test::CommandResult r = run_interlock(a);
+    ASSERT_EQ(r.exit_code, 0) << threads << ": " << r.err;
+    std::map<std::string, std::string> files;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(out))
+      if (e.is_regular_file()) files[std::filesystem::relative(e.path(), out).string()] = test::read_file(e.path().string());
+    EXPECT_GE(files.size(), 9u);  // 4 parts, their print poses, assembly.json, ...
+    folders.push_back(std::move(files));
+  }
+  EXPECT_TRUE(folders[0] == folders[1]) << "--threads 1 and --threads 2 wrote different folders";
+  EXPECT_TRUE(folders[0] == folders[2]) << "--threads 1 and the default wrote different folders";
+  for (const char* bad : {"0", "65", "two", "-1", "1.5"}) {
+    test::CommandResult r = run_interlock({d.file("t.stl"), "--threads", bad});
+    EXPECT_EQ(r.exit_code, 1) << bad;
+    EXPECT_NE(r.err.find("--threads must be a whole number from 1 to 64"), std::string::npos) << bad << ": " << r.err;
+  }
 }
 
 TEST(Cli, PartOptionsAreChecked) {

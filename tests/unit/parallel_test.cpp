@@ -22,6 +22,32 @@ TEST(Parallel, EveryIndexOnceAtAnyThreadLimit) {
   }
 }
 
+TEST(Parallel, TheWorkerCountIsSetAndRestored) {
+  const unsigned by_default = worker_count();
+  EXPECT_GE(by_default, 1u);
+  EXPECT_LE(by_default, 8u);
+  set_worker_count(1);
+  EXPECT_EQ(worker_count(), 1u);
+  // One worker: every item on the calling thread, in order, even where the loop allows more.
+  const std::thread::id me = std::this_thread::get_id();
+  std::vector<size_t> order;
+  bool elsewhere = false;
+  parallel_for(64, [&](size_t i) {
+    elsewhere = elsewhere || std::this_thread::get_id() != me;
+    order.push_back(i);
+  });
+  EXPECT_FALSE(elsewhere);
+  ASSERT_EQ(order.size(), 64u);
+  for (size_t i = 0; i < order.size(); ++i) EXPECT_EQ(order[i], i);
+  set_worker_count(12);  // above the default's cap of 8: what was asked
+  EXPECT_EQ(worker_count(), 12u);
+  std::atomic<int> ran{0};
+  parallel_for(100, [&](size_t) { ++ran; });
+  EXPECT_EQ(ran.load(), 100);
+  set_worker_count(0);
+  EXPECT_EQ(worker_count(), by_default);
+}
+
 TEST(Parallel, TheFirstExceptionComesOut) {
   for (unsigned limit : {0u, 1u}) {
     std::atomic<int> ran{0};
