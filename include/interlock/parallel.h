@@ -44,7 +44,8 @@ inline unsigned available_cores() {
 /// only how long a run takes.
 inline unsigned worker_count() {
   if (const unsigned n = detail::worker_limit().load(std::memory_order_relaxed)) return n;
-  return std::clamp(detail::available_cores(), 1u, 8u);
+  static const unsigned cores = std::clamp(detail::available_cores(), 1u, 8u);  // read once
+  return cores;
 }
 
 /// At most `n` threads doing the work at once from now on (`--threads`); 0 restores the

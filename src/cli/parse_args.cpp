@@ -26,8 +26,8 @@ struct Parser {
   std::string printer;
   double margin = kDefaultMarginMm;
   std::string csg = "auto";
-  std::string seed;  // read by parse_seed: CLI11 wraps "-5" and clamps 2^64 silently
-  std::string threads;  // read like the seed: digits only
+  std::string seed;     // both read by parse_whole_number: CLI11 wraps "-5" and clamps
+  std::string threads;  // 2^64 silently
 
   Parser() {
     app.set_help_flag();  // our own --help text, see help_text.cpp
@@ -92,8 +92,8 @@ std::optional<std::array<double, 3>> parse_build_volume(const std::string& text)
   return v;
 }
 
-/// A seed as typed: decimal digits only, 0 to 2^64 - 1.
-std::optional<uint64_t> parse_seed(const std::string& text) {
+/// A whole number as typed: decimal digits only, 0 to 2^64 - 1.
+std::optional<uint64_t> parse_whole_number(const std::string& text) {
   if (text.empty() || text.size() > 20) return std::nullopt;
   for (char c : text)
     if (c < '0' || c > '9') return std::nullopt;
@@ -203,12 +203,12 @@ Result<CliOptions> parse_args(int argc, const char* const* argv) {
   po.load.unit = *unit;
   auto bad = [](const std::string& what) { return make_error(ErrorCode::InvalidArgument, what); };
   if (p.app.count("--seed")) {
-    const auto seed = parse_seed(p.seed);
+    const auto seed = parse_whole_number(p.seed);
     if (!seed) return bad("--seed must be a whole number from 0 to 18446744073709551615 (got '" + p.seed + "')");
     po.grid.seed = *seed;
   }
   if (p.app.count("--threads")) {
-    const auto n = parse_seed(p.threads);
+    const auto n = parse_whole_number(p.threads);
     if (!n || *n < 1 || *n > kMaxThreads)
       return bad("--threads must be a whole number from 1 to " + std::to_string(kMaxThreads) + " (got '" + p.threads + "')");
     opts.threads = unsigned(*n);

@@ -33,8 +33,9 @@ Result<CliOptions> parse_args(int argc, const char* const* argv);
 /// "250x210x220" (mm, positive) or nothing.
 std::optional<std::array<double, 3>> parse_build_volume(const std::string& text);
 
-/// "12345" (decimal digits, 0 to 2^64 - 1) or nothing: no sign, no wrap, no clamping.
-std::optional<uint64_t> parse_seed(const std::string& text);
+/// "12345" (decimal digits, 0 to 2^64 - 1) or nothing: no sign, no wrap, no clamping
+/// (--seed and --threads: CLI11 would wrap "-5" and clamp 2^64 silently).
+std::optional<uint64_t> parse_whole_number(const std::string& text);
 
 /// CLI11's parse error as our messages read: an unknown option with the nearest one ("did
 /// you mean --parts?"), a second INPUT, a missing value, an option given twice, a value

@@ -443,11 +443,11 @@ TEST(Cli, UsageErrorsSayWhatWasMeant) {
 TEST(Cli, SeedsAreWholeNumbersAsTyped) {
   // CLI11 alone read "-5" as 2^64 - 5 and anything over 2^64 - 1 as 2^64 - 1: two seeds
   // typed differently gave the same parts without a word.
-  EXPECT_EQ(cli::parse_seed("0"), 0u);
-  EXPECT_EQ(cli::parse_seed("3"), 3u);
-  EXPECT_EQ(cli::parse_seed("18446744073709551615"), 18446744073709551615ull);
+  EXPECT_EQ(cli::parse_whole_number("0"), 0u);
+  EXPECT_EQ(cli::parse_whole_number("3"), 3u);
+  EXPECT_EQ(cli::parse_whole_number("18446744073709551615"), 18446744073709551615ull);
   for (const char* bad : {"", "-5", "+5", "18446744073709551616", "99999999999999999999999", "1.5", "1e3", "0x10", " 7"})
-    EXPECT_FALSE(cli::parse_seed(bad).has_value()) << bad;
+    EXPECT_FALSE(cli::parse_whole_number(bad).has_value()) << bad;
   test::TempDir d;
   test::write_binary_stl(d.file("t.stl"), test::make_torus(40, 12, 96, 48));
   test::CommandResult r = run_interlock({d.file("t.stl"), "--seed", "-5"});
