@@ -156,10 +156,11 @@ Result<PipelineResult> run_pipeline_grids(const PipelineOptions& options, const 
   // its own, the same every time).
   const bool fit = options.auto_parts && options.build_volume_mm[0] > 0;
   const std::string closest = closest_attempt_note(log.tried);
+  const std::string size_note = size_over_volume_note(log.size_mm, options.build_volume_mm);
   return make_error(ErrorCode::NoSolution,
                     std::string(fit ? "no part count fits the build volume" : "no interlocking layout") +
                         " on any grid tried (" + why + ")" + (closest.empty() ? "" : "; " + closest) +
-                        (fit ? "; " + size_over_volume_note(log.size_mm, options.build_volume_mm) : "") + "; try " +
+                        (fit && !size_note.empty() ? "; " + size_note : "") + "; try " +
                         (fit ? "a larger build volume (--printer, --build-volume) or a smaller --margin, "
                              : "fewer parts (--parts), a larger --group-size, ") +
                         "a longer --time-limit, or another --seed");

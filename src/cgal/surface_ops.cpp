@@ -17,7 +17,6 @@
 #include <array>
 #include <map>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 #include <tuple>
@@ -136,13 +135,7 @@ Result<SelfIntersections> find_self_intersections(const TriMesh& mesh, size_t sp
       failure[k] = e.what();
     }
   };
-  if (halves.size() == 2 && worker_count() > 1) {
-    std::thread other(run, 1);
-    run(0);
-    other.join();
-  } else {
-    for (size_t k = 0; k < halves.size(); ++k) run(k);
-  }
+  parallel_for(halves.size(), run);  // side by side (in turn with one worker)
   for (const std::string& f : failure)
     if (!f.empty()) return make_error(ErrorCode::GeometryFailure, "self-intersection check failed: " + f);
   std::vector<std::pair<int32_t, int32_t>> pairs;

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <thread>
 
 #include "cgal/surface_ops.h"
 #include "interlock/parallel.h"
@@ -446,27 +445,18 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
       if (keep) to_check.push_back(f);
     }
   }
-  // The two checks are independent and read-only: run them side by side (with one worker,
-  // one after the other).
+  // The two checks are independent and read-only: run them side by side (parallel_for:
+  // one after the other with one worker; an exception comes out after both).
   bool folded = false;
-  auto measure = [&] {
+  parallel_for(2, [&](size_t i) {
+    if (i == 0) {
+      folded = !to_check.empty() && checker->any_intersection(to_check);
+      return;
+    }
     rep.max_displacement_mm = cgal::max_distance_to_surface(input, changed_points);
     if (rep.max_displacement_mm < 1e-9 * h)
       rep.max_displacement_mm = std::max(rep.max_displacement_mm, cgal::max_distance_to_surface(input, projected_points));
-  };
-  if (worker_count() > 1) {
-    std::thread distance(measure);
-    try {
-      folded = !to_check.empty() && checker->any_intersection(to_check);
-    } catch (...) {
-      distance.join();
-      throw;
-    }
-    distance.join();
-  } else {
-    measure();
-    folded = !to_check.empty() && checker->any_intersection(to_check);
-  }
+  });
   if (folded)
     return make_error(ErrorCode::GeometryFailure,
                       "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)");
