@@ -39,7 +39,8 @@ add_executable(interlock_unit_tests
   unit/csg_near_test.cpp
   unit/parallel_test.cpp
   unit/format_mm_test.cpp
-  unit/remesh_test.cpp)
+  unit/remesh_test.cpp
+  unit/deform_remesh_test.cpp)
 target_link_libraries(interlock_unit_tests PRIVATE interlock_test_support interlock_cgal interlock_io GTest::gtest_main)
 interlock_target_flags(interlock_unit_tests)
 gtest_discover_tests(interlock_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -278,14 +278,21 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
     if (!coarse.empty()) {
       if (options.remesh == RemeshMethod::Split) {
         // CGAL's remesher splits what is longer than 4/3 of its target: the same bound.
+        const TriMesh before = mesh;
         if (!detail::split_long_edges(mesh, coarse, 4.0 / 3.0 * target_edge).complete)
           return make_error(ErrorCode::GeometryFailure, "splitting long edges did not finish");
+        detail::mark_new_faces(before, mesh, spec, remeshed_around);
         checker.reset();
       } else {
         const int64_t folds_before = rep.folds_remeshed;
         auto remeshed = remesh_without_folds(mesh, coarse, spec, pending, target_edge, options.remesh_iterations,
                                              options.remesh_mendings, checker, rep.folds_remeshed, mended);
         if (!remeshed) return remeshed.error();
+        // The faces changed reach past the cells around `pending`: those of the patch span
+        // farther, and the remesher splits the patch's border edges and moves its border
+        // vertices, changing faces outside it (Max Planck, Table 1's grid, a coarser target
+        // than the default, seeds 7 and 8: a fold there reached the CSG unchecked).
+        detail::mark_new_faces(mesh, remeshed.value(), spec, remeshed_around);
         mesh = std::move(remeshed).value();
         // The first remeshing of the input projects every vertex it places onto the input's
         // triangles (CGAL's do_project; mended patches project onto the remeshed surface
@@ -300,10 +307,8 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
           if (mended[c]) changed_cells[c] = remeshed_around[c] = 1;
       }
       rep.faces_remeshed += int64_t(coarse.size());
-      for (CellIndex c : pending) {
-        mark_around(spec, c, changed_cells);
-        mark_around(spec, c, remeshed_around);
-      }
+      for (CellIndex c : pending) mark_around(spec, c, remeshed_around);
+      for (size_t c = 0; c < remeshed_around.size(); ++c) changed_cells[c] = changed_cells[c] || remeshed_around[c];
       incident.reset();
     }
     if (!checker) checker = std::make_unique<cgal::SurfaceChecker>(mesh);

@@ -4,7 +4,10 @@
 #include "stages/deform_remesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <unordered_set>
 
 namespace interlock::detail {
 namespace {
@@ -44,6 +47,50 @@ void mark_around(const GridSpec& spec, int64_t cell, std::vector<uint8_t>& marks
         if (x < 0 || y < 0 || z < 0 || x >= spec.dims[0] || y >= spec.dims[1] || z >= spec.dims[2]) continue;
         marks[size_t(spec.cell_index(x, y, z))] = 1;
       }
+}
+
+namespace {
+
+/// A face as its three points, rotated so the smallest comes first (orientation kept).
+struct FaceKey {
+  std::array<double, 9> c;
+  bool operator==(const FaceKey& o) const { return std::memcmp(c.data(), o.c.data(), sizeof c) == 0; }
+};
+
+struct FaceKeyHash {
+  size_t operator()(const FaceKey& k) const {
+    uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (double d : k.c) {
+      uint64_t b;
+      std::memcpy(&b, &d, 8);
+      h = (h ^ b) * 0xC2B2AE3D27D4EB4Full;
+      h ^= h >> 29;
+    }
+    return size_t(h);
+  }
+};
+
+FaceKey face_key(const TriMesh& mesh, size_t f) {
+  std::array<std::array<double, 3>, 3> p;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& v = mesh.vertices[size_t(mesh.triangles[f][size_t(k)])];
+    p[size_t(k)] = {v.x + 0.0, v.y + 0.0, v.z + 0.0};
+  }
+  const size_t first = size_t(std::min_element(p.begin(), p.end()) - p.begin());
+  FaceKey key;
+  for (size_t k = 0; k < 3; ++k)
+    for (size_t a = 0; a < 3; ++a) key.c[3 * k + a] = p[(first + k) % 3][a];
+  return key;
+}
+
+}  // namespace
+
+void mark_new_faces(const TriMesh& before, const TriMesh& after, const GridSpec& spec, std::vector<uint8_t>& marks) {
+  std::unordered_set<FaceKey, FaceKeyHash> old;
+  old.reserve(before.triangles.size());
+  for (size_t f = 0; f < before.triangles.size(); ++f) old.insert(face_key(before, f));
+  for (size_t f = 0; f < after.triangles.size(); ++f)
+    if (!old.count(face_key(after, f))) mark_face_cells(after, spec, int32_t(f), marks);
 }
 
 /// Faces whose bounding box meets a marked cell.

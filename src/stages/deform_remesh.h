@@ -19,6 +19,11 @@ void mark_around(const GridSpec& spec, int64_t cell, std::vector<uint8_t>& marks
 /// Faces whose bounding box meets a marked cell.
 std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& spec, const std::vector<uint8_t>& marks);
 
+/// Marks the cells met by every face of `after` that is not a face of `before` (the same
+/// three points): what a remeshing changed, including the faces outside its patch that
+/// its splits of the patch's border edges cut, or that moved with a border vertex.
+void mark_new_faces(const TriMesh& before, const TriMesh& after, const GridSpec& spec, std::vector<uint8_t>& marks);
+
 /// Every face that meets one of `cells` or their 26 neighbours, none of them in a cell
 /// already `done` (marked done here); empty when there is none, or when the surface there
 /// is already four times finer than `target_edge`.

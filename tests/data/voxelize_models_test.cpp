@@ -109,6 +109,36 @@ TEST(TableRabbit, AnUnmendedFoldKeepsTheGridTheSeedChose) {
   EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
 }
 
+// Table 1's Max Planck at 200 mm, grid of 11, seed 7, remeshed to 3 sample spacings (the
+// default is 2): the isotropic remesh folds two faces just outside the cells around the
+// voxels to fix, where the remesher moved the patch's border. The final check must see
+// them (it once covered the cells around those voxels only, and the fold reached the CSG,
+// whose exact fallback then crashed); the pipeline deforms on split edges instead.
+TEST(TableMaxPlanck, AFoldPastTheCellsAroundTheFixesIsFound) {
+  const std::string dir = test::shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  PipelineOptions o;
+  o.input = dir + "/models/max_planck.obj";
+  o.load.scale = test::scale_to_longest(o.input, 200);
+  o.grid.resolution = 11;
+  o.grid.seed = 7;
+  o.deform.remesh_edge_samples = 3;
+  o.stop_before_extraction = true;
+  auto r = run_pipeline(o);
+  ASSERT_TRUE(r) << r.error().message;
+  const PipelineResult& p = r.value();
+  EXPECT_EQ(p.deformation.remesh, RemeshMethod::Split);
+  EXPECT_FALSE(cgal::does_self_intersect(p.model));
+  EXPECT_NEAR(signed_volume(p.model), p.input.volume_mm3, 0.02 * p.input.volume_mm3);
+  // The isotropic deformation on that grid is what folds: the case is what it says.
+  auto grid = choose_grid(p.input_mesh, o.grid);
+  ASSERT_TRUE(grid);
+  auto folded = deform_fragments(p.input_mesh, grid.value().grid, o.deform, o.grid.sample);
+  ASSERT_FALSE(folded) << "the isotropic remesh no longer folds here (another CGAL?): choose another seed";
+  EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
+  EXPECT_NE(folded.error().message.find("self-intersect"), std::string::npos) << folded.error().message;
+}
+
 INSTANTIATE_TEST_SUITE_P(Table1, TableModels, ::testing::ValuesIn(kTable), [](const auto& param_info) {
   std::string n = param_info.param.file;
   std::replace(n.begin(), n.end(), '.', '_');
