@@ -53,6 +53,19 @@ std::vector<Result<TriMesh>> nef_intersections(const TriMesh& model, const std::
       out.vertices.reserve(points.size());
       for (const Point& p : points)
         out.vertices.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+      // A face with holes goes through a constrained triangulation; where its boundary
+      // cycles cross (an input that self-intersects: the Nef of it is not a solid) that
+      // adds a point the soup has no index for, and the index it reads is never set
+      // (Max Planck deformed into a fold, Table 1's grid: a crash in the rounding after).
+      // One that lands in range by chance makes a wrong face, which the caller's check of
+      // the mesh (closed, manifold, no self-intersection) refuses.
+      bool indexed = true;
+      for (const auto& poly : polygons)
+        for (std::size_t v : poly) indexed = indexed && v < points.size();
+      if (!indexed) {
+        results.push_back(make_error(ErrorCode::Internal, "Nef's triangulation of a face added a point (crossing boundaries)"));
+        continue;
+      }
       for (const auto& poly : polygons)
         for (size_t k = 1; k + 1 < poly.size(); ++k)
           out.triangles.push_back({int32_t(poly[0]), int32_t(poly[k]), int32_t(poly[k + 1])});
