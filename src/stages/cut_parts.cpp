@@ -127,6 +127,10 @@ void drop_slivers(Checked& c, double sliver_mm3) {
 /// oriented, no degenerate face): the model's shape inside the part, not the arithmetic.
 Result<Checked> checked(Result<TriMesh> cut, double sliver_mm3, bool* in_pieces = nullptr) {
   if (!cut) return cut.error();
+  for (const auto& t : cut.value().triangles)  // no kernel's result is read out of bounds
+    for (int32_t v : t)
+      if (v < 0 || size_t(v) >= cut.value().vertices.size())
+        return make_error(ErrorCode::Internal, "a face names a vertex the result does not have");
   Checked c;
   c.mesh = round_to_float(cut.value());
   if (sliver_mm3 > 0) drop_slivers(c, sliver_mm3);
