@@ -369,11 +369,20 @@ Result<PipelineResult> run_pipeline_checked(const PipelineOptions& options, cons
   // CGAL's isotropic remeshing can fold a coarse input at a sharp crease (Table 1's
   // low-poly rabbit): where remeshing the folded cells again does not mend it, the same
   // grid is deformed again on split edges, which cannot fold, before another placement is
-  // tried.
+  // tried. A fold only the final check found (where the remeshing coarsened the surface,
+  // which is not checked right away) is first deformed again with every remeshing checked
+  // and mended (Max Planck at its Table 1 grid, seeds 21 and 37 of 1-40: then no tiny voxel
+  // left, where split edges left one or two).
   // (`mesh` is the input, r.input_mesh, or a copy of it.)
   auto deform_on = [&](TriMesh mesh, const VoxelGrid& grid) {
     auto d = deform_fragments(std::move(mesh), grid, options.deform, options.grid.sample);
     if (d || d.error().code != ErrorCode::GeometryFailure || options.deform.remesh != RemeshMethod::Isotropic) return d;
+    if (d.error().message == kDeformationFolded && !options.deform.check_every_remesh) {
+      DeformOptions every = options.deform;
+      every.check_every_remesh = true;
+      d = deform_fragments(TriMesh(r.input_mesh), grid, every, options.grid.sample);
+      if (d || d.error().code != ErrorCode::GeometryFailure) return d;
+    }
     DeformOptions split = options.deform;
     split.remesh = RemeshMethod::Split;
     return deform_fragments(TriMesh(r.input_mesh), grid, split, options.grid.sample);

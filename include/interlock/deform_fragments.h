@@ -47,7 +47,14 @@ struct DeformOptions {
   /// Where isotropic remeshing folds the surface, the cells the crossing faces meet are
   /// remeshed again up to this many times before the deformation fails (GeometryFailure).
   int remesh_mendings = 2;
+  /// Check every isotropic remeshing for folds right away (and mend them), not only where it
+  /// refined a coarse patch: the pipeline's second try after the final check found a fold.
+  bool check_every_remesh = false;
 };
+
+/// The error message of a deformation whose final check found the surface self-intersecting.
+inline constexpr const char* kDeformationFolded =
+    "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)";
 
 struct DeformReport {
   int64_t tiny_before = 0, disconnected_before = 0;

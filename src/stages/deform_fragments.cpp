@@ -286,7 +286,8 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
       } else {
         const int64_t folds_before = rep.folds_remeshed;
         auto remeshed = remesh_without_folds(mesh, coarse, spec, pending, target_edge, options.remesh_iterations,
-                                             options.remesh_mendings, checker, rep.folds_remeshed, mended);
+                                             options.remesh_mendings, options.check_every_remesh, checker,
+                                             rep.folds_remeshed, mended);
         if (!remeshed) return remeshed.error();
         // The faces changed reach past the cells around `pending`: those of the patch span
         // farther, and the remesher splits the patch's border edges and moves its border
@@ -463,8 +464,7 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
       rep.max_displacement_mm = std::max(rep.max_displacement_mm, cgal::max_distance_to_surface(input, projected_points));
   });
   if (folded)
-    return make_error(ErrorCode::GeometryFailure,
-                      "deforming tiny fragments made the surface self-intersect (try another --seed or --resolution)");
+    return make_error(ErrorCode::GeometryFailure, kDeformationFolded);
   rep.max_displacement_voxels = rep.max_displacement_mm / h;
   rep.seconds_check = check_watch.seconds();
   out.mesh = std::move(mesh);

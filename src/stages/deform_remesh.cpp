@@ -120,24 +120,30 @@ std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& 
 /// remeshed again are marked in `mended_cells` (for the final check).
 Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int32_t>& faces, const GridSpec& spec,
                                      const std::vector<CellIndex>& cells, double target_edge, int iterations,
-                                     int mendings, std::unique_ptr<cgal::SurfaceChecker>& checker,
+                                     int mendings, bool every, std::unique_ptr<cgal::SurfaceChecker>& checker,
                                      int64_t& mended, std::vector<uint8_t>& mended_cells) {
   auto remeshed = cgal::remesh_isotropic(mesh, faces, target_edge, iterations);
   if (!remeshed) return remeshed.error();
   TriMesh out = std::move(remeshed).value();
   // Only where the remesher refined coarse faces: a patch of at least 4x the faces it was
   // (round 0 on Table 1's grids, seeds 1-3: the rabbit 20x; the Duck 2x; Bimba, Bunny, Max
-  // Planck and the Buddha head 0.3-0.8x, coarsened; none of those folded on seeds 1-4).
-  // Elsewhere a fold is still found by the check at the end of the deformation, and the
-  // check here would cost every deformation 0.01-0.03 s.
+  // Planck and the Buddha head 0.3-0.8x, coarsened; none of those folded on seeds 1-4),
+  // unless `every`: elsewhere a fold is still found by the check at the end of the
+  // deformation (Max Planck at its Table 1 grid, seeds 21 and 37 of 1-40), whose failure
+  // brings the deformation back with `every` set; checking every remeshing costs Bimba,
+  // the Bunny and the Buddha head 0.05-0.09 s of their 0.12-0.54 s remeshing.
   constexpr int64_t kCoarseRefinement = 4;
   const int64_t patch = int64_t(out.triangles.size()) - int64_t(mesh.triangles.size()) + int64_t(faces.size());
-  if (patch < kCoarseRefinement * int64_t(faces.size())) {
+  if (!every && patch < kCoarseRefinement * int64_t(faces.size())) {
     checker.reset();
     return out;
   }
+  // The faces around `cells` and every face the remeshing changed (its patch, and the faces
+  // outside it that its splits of the patch's border edges and moves of its border
+  // vertices touched).
   std::vector<uint8_t> check(size_t(spec.cell_count()), 0);
   for (CellIndex c : cells) mark_around(spec, c, check);
+  mark_new_faces(mesh, out, spec, check);
   for (int attempt = 0;; ++attempt) {
     checker = std::make_unique<cgal::SurfaceChecker>(out);
     const std::vector<int32_t> near = faces_in_marked_cells(out, spec, check);
@@ -147,16 +153,14 @@ Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int3
     for (int32_t f : checker->intersecting_faces(near)) mark_face_cells(out, spec, f, again);
     auto mend = cgal::remesh_isotropic(out, faces_in_marked_cells(out, spec, again), target_edge, iterations);
     if (!mend) return mend.error();
+    std::vector<uint8_t> changed(size_t(spec.cell_count()), 0);
+    mark_new_faces(out, mend.value(), spec, changed);
     out = std::move(mend).value();
     ++mended;
-    // Only the faces near the mended cells changed. (Not a proof for every face pair; the
-    // check at the end of the deformation is, and a fold missed here still fails there.)
-    std::fill(check.begin(), check.end(), 0);
-    for (size_t c = 0; c < again.size(); ++c)
-      if (again[c]) {
-        mark_around(spec, int64_t(c), check);
-        mended_cells[c] = 1;
-      }
+    // Only the faces the mending changed can have come to cross (the rest was checked).
+    check = changed;
+    for (size_t c = 0; c < changed.size(); ++c)
+      if (changed[c] || again[c]) mended_cells[c] = 1;
   }
   checker.reset();
   return make_error(ErrorCode::GeometryFailure, "isotropic remeshing folded the surface");

@@ -30,13 +30,13 @@ void mark_new_faces(const TriMesh& before, const TriMesh& after, const GridSpec&
 std::vector<int32_t> faces_to_remesh(const TriMesh& mesh, const GridSpec& spec, const std::vector<CellIndex>& cells,
                                      std::vector<uint8_t>& done, double target_edge);
 
-/// CGAL's isotropic remeshing of `faces`, where it refined a coarse patch checked for folds
-/// around `cells` and remeshed again where it folded (at most `mendings` times; counted in
-/// `mended`, the cells in `mended_cells`). `checker` is left holding the result or reset.
-/// Fails: GeometryFailure when a fold stays.
+/// CGAL's isotropic remeshing of `faces`, where it refined a coarse patch (or `every` time)
+/// checked for folds around `cells` and wherever it changed faces, and remeshed again where
+/// it folded (at most `mendings` times; counted in `mended`, the cells in `mended_cells`).
+/// `checker` is left holding the result or reset. Fails: GeometryFailure when a fold stays.
 Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int32_t>& faces, const GridSpec& spec,
                                      const std::vector<CellIndex>& cells, double target_edge, int iterations,
-                                     int mendings, std::unique_ptr<cgal::SurfaceChecker>& checker,
+                                     int mendings, bool every, std::unique_ptr<cgal::SurfaceChecker>& checker,
                                      int64_t& mended, std::vector<uint8_t>& mended_cells);
 
 }  // namespace interlock::detail

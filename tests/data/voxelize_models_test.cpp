@@ -109,34 +109,34 @@ TEST(TableRabbit, AnUnmendedFoldKeepsTheGridTheSeedChose) {
   EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
 }
 
-// Table 1's Max Planck at 200 mm, grid of 11, seed 7, remeshed to 3 sample spacings (the
-// default is 2): the isotropic remesh folds two faces just outside the cells around the
-// voxels to fix, where the remesher moved the patch's border. The final check must see
-// them (it once covered the cells around those voxels only, and the fold reached the CSG,
-// whose exact fallback then crashed); the pipeline deforms on split edges instead.
-TEST(TableMaxPlanck, AFoldPastTheCellsAroundTheFixesIsFound) {
+// Table 1's Max Planck at 200 mm, grid of 11, seed 21: the isotropic remesh, which
+// coarsens this surface (so it is not checked right away by default), folds two faces
+// just outside the cells around the voxels to fix, where the remesher moved the patch's
+// border. The final check must see them (it once covered the cells around those voxels
+// only, and the fold reached the CSG); the pipeline then deforms again with every
+// remeshing checked, which mends the fold.
+TEST(TableMaxPlanck, AFoldPastTheCellsAroundTheFixesIsFoundAndMended) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
   PipelineOptions o;
   o.input = dir + "/models/max_planck.obj";
   o.load.scale = test::scale_to_longest(o.input, 200);
   o.grid.resolution = 11;
-  o.grid.seed = 7;
-  o.deform.remesh_edge_samples = 3;
+  o.grid.seed = 21;
   o.stop_before_extraction = true;
   auto r = run_pipeline(o);
   ASSERT_TRUE(r) << r.error().message;
   const PipelineResult& p = r.value();
-  EXPECT_EQ(p.deformation.remesh, RemeshMethod::Split);
-  EXPECT_FALSE(cgal::does_self_intersect(p.model));
-  EXPECT_NEAR(signed_volume(p.model), p.input.volume_mm3, 0.02 * p.input.volume_mm3);
-  // The isotropic deformation on that grid is what folds: the case is what it says.
+  EXPECT_EQ(p.deformation.remesh, RemeshMethod::Isotropic);
+  EXPECT_GE(p.deformation.folds_remeshed, 1);
+  expect_a_sound_deformation(p);
+  // The default deformation on that grid is what folds: the case is what it says.
   auto grid = choose_grid(p.input_mesh, o.grid);
   ASSERT_TRUE(grid);
   auto folded = deform_fragments(p.input_mesh, grid.value().grid, o.deform, o.grid.sample);
   ASSERT_FALSE(folded) << "the isotropic remesh no longer folds here (another CGAL?): choose another seed";
   EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
-  EXPECT_NE(folded.error().message.find("self-intersect"), std::string::npos) << folded.error().message;
+  EXPECT_EQ(folded.error().message, kDeformationFolded);
 }
 
 INSTANTIATE_TEST_SUITE_P(Table1, TableModels, ::testing::ValuesIn(kTable), [](const auto& param_info) {
