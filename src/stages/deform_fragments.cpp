@@ -263,7 +263,6 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
   std::vector<uint8_t> changed_cells(size_t(spec.cell_count()), 0);  // where the surface moved
   std::vector<uint8_t> remeshed_cells(size_t(spec.cell_count()), 0);
   std::vector<uint8_t> remeshed_around(size_t(spec.cell_count()), 0);  // where remeshing changed faces
-  std::vector<uint8_t> mended(size_t(spec.cell_count()), 0);  // remeshed again where it folded
   std::vector<Box3> moved_boxes;  // around every fragment move kept
   // CGAL's copy of the mesh for the self-intersection checks, and the vertex-face incidence:
   // rebuilt only when remeshing changes the connectivity.
@@ -277,23 +276,20 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
     const std::vector<int32_t> coarse = faces_to_remesh(mesh, spec, pending, remeshed_cells, target_edge);
     if (!coarse.empty()) {
       if (options.remesh == RemeshMethod::Split) {
-        // CGAL's remesher splits what is longer than 4/3 of its target: the same bound.
-        const TriMesh before = mesh;
+        // CGAL's remesher splits what is longer than 4/3 of its target: the same bound. (The
+        // pieces of a split face lie in it: splitting cannot make a fold to check for.)
         if (!detail::split_long_edges(mesh, coarse, 4.0 / 3.0 * target_edge).complete)
           return make_error(ErrorCode::GeometryFailure, "splitting long edges did not finish");
-        detail::mark_new_faces(before, mesh, spec, remeshed_around);
         checker.reset();
       } else {
         const int64_t folds_before = rep.folds_remeshed;
         auto remeshed = remesh_without_folds(mesh, coarse, spec, pending, target_edge, options.remesh_iterations,
                                              options.remesh_mendings, options.check_every_remesh, checker,
-                                             rep.folds_remeshed, mended);
+                                             rep.folds_remeshed, remeshed_around);
         if (!remeshed) return remeshed.error();
-        // The faces changed reach past the cells around `pending`: those of the patch span
-        // farther, and the remesher splits the patch's border edges and moves its border
-        // vertices, changing faces outside it (Max Planck, Table 1's grid, a coarser target
-        // than the default, seeds 7 and 8: a fold there reached the CSG unchecked).
-        detail::mark_new_faces(mesh, remeshed.value(), spec, remeshed_around);
+        // remeshed_around now holds every face the remeshing changed, which reach past the
+        // cells around `pending` (Max Planck, Table 1's grid, seeds 21 and 37: a fold there
+        // once reached the CSG unchecked).
         mesh = std::move(remeshed).value();
         // The first remeshing of the input projects every vertex it places onto the input's
         // triangles (CGAL's do_project; mended patches project onto the remeshed surface
@@ -304,8 +300,6 @@ Result<DeformedModel> deform_fragments(TriMesh mesh, VoxelGrid grid, const Defor
           for (const Vec3& p : mesh.vertices) on_input.push_back({p.x, p.y, p.z});
           std::sort(on_input.begin(), on_input.end());
         }
-        for (size_t c = 0; c < mended.size(); ++c)
-          if (mended[c]) changed_cells[c] = remeshed_around[c] = 1;
       }
       rep.faces_remeshed += int64_t(coarse.size());
       for (CellIndex c : pending) mark_around(spec, c, remeshed_around);

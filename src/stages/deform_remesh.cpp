@@ -111,20 +111,29 @@ std::vector<int32_t> faces_in_marked_cells(const TriMesh& mesh, const GridSpec& 
 /// CGAL's isotropic remeshing of `faces`, checked before anything moves: its vertices slide
 /// over the surface, and on a coarse input two nearly touching sheets can come to cross (the
 /// 902-face rabbit of Table 1 at 200 mm, grid 16: on 17 of seeds 1-40, a handful of faces).
-/// The faces around `cells` of a patch the remesher refined are checked; the cells the
-/// crossing faces meet are remeshed again (a few dozen faces; once mended all 17), at most
-/// `mendings` times. A fold still there is a GeometryFailure, the caller's cue to split
+/// The faces around `cells` of a patch the remesher refined, and every face it changed, are
+/// checked; the cells the crossing faces meet are remeshed again (a few dozen faces; once
+/// mended all 17), at most `mendings` times. A fold still there is a GeometryFailure, the caller's cue to split
 /// edges instead, found before the moves, resampling and final check that a folded surface
 /// would only fail at the end.
-/// `checker` is left holding the result; `mended` counts the re-remeshings, and the cells
-/// remeshed again are marked in `mended_cells` (for the final check).
+/// `checker` is left holding the result; `mended` counts the re-remeshings, and the cells of
+/// every face the remeshing and its mendings changed are marked in `changed_cells` (for the
+/// final check).
 Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int32_t>& faces, const GridSpec& spec,
                                      const std::vector<CellIndex>& cells, double target_edge, int iterations,
                                      int mendings, bool every, std::unique_ptr<cgal::SurfaceChecker>& checker,
-                                     int64_t& mended, std::vector<uint8_t>& mended_cells) {
+                                     int64_t& mended, std::vector<uint8_t>& changed_cells) {
   auto remeshed = cgal::remesh_isotropic(mesh, faces, target_edge, iterations);
   if (!remeshed) return remeshed.error();
   TriMesh out = std::move(remeshed).value();
+  // Every face the remeshing changed: its patch, and the faces outside it that its splits
+  // of the patch's border edges and moves of its border vertices touched.
+  std::vector<uint8_t> changed(size_t(spec.cell_count()), 0);
+  mark_new_faces(mesh, out, spec, changed);
+  auto report_changed = [&] {
+    for (size_t c = 0; c < changed.size(); ++c) changed_cells[c] = changed_cells[c] || changed[c];
+  };
+  report_changed();
   // Only where the remesher refined coarse faces: a patch of at least 4x the faces it was
   // (round 0 on Table 1's grids, seeds 1-3: the rabbit 20x; the Duck 2x; Bimba, Bunny, Max
   // Planck and the Buddha head 0.3-0.8x, coarsened; none of those folded on seeds 1-4),
@@ -138,12 +147,8 @@ Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int3
     checker.reset();
     return out;
   }
-  // The faces around `cells` and every face the remeshing changed (its patch, and the faces
-  // outside it that its splits of the patch's border edges and moves of its border
-  // vertices touched).
-  std::vector<uint8_t> check(size_t(spec.cell_count()), 0);
+  std::vector<uint8_t> check = changed;
   for (CellIndex c : cells) mark_around(spec, c, check);
-  mark_new_faces(mesh, out, spec, check);
   for (int attempt = 0;; ++attempt) {
     checker = std::make_unique<cgal::SurfaceChecker>(out);
     const std::vector<int32_t> near = faces_in_marked_cells(out, spec, check);
@@ -153,14 +158,12 @@ Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int3
     for (int32_t f : checker->intersecting_faces(near)) mark_face_cells(out, spec, f, again);
     auto mend = cgal::remesh_isotropic(out, faces_in_marked_cells(out, spec, again), target_edge, iterations);
     if (!mend) return mend.error();
-    std::vector<uint8_t> changed(size_t(spec.cell_count()), 0);
+    std::fill(changed.begin(), changed.end(), 0);
     mark_new_faces(out, mend.value(), spec, changed);
+    report_changed();
     out = std::move(mend).value();
     ++mended;
-    // Only the faces the mending changed can have come to cross (the rest was checked).
-    check = changed;
-    for (size_t c = 0; c < changed.size(); ++c)
-      if (changed[c] || again[c]) mended_cells[c] = 1;
+    check = changed;  // only the faces the mending changed can have come to cross
   }
   checker.reset();
   return make_error(ErrorCode::GeometryFailure, "isotropic remeshing folded the surface");

@@ -32,11 +32,12 @@ std::vector<int32_t> faces_to_remesh(const TriMesh& mesh, const GridSpec& spec, 
 
 /// CGAL's isotropic remeshing of `faces`, where it refined a coarse patch (or `every` time)
 /// checked for folds around `cells` and wherever it changed faces, and remeshed again where
-/// it folded (at most `mendings` times; counted in `mended`, the cells in `mended_cells`).
-/// `checker` is left holding the result or reset. Fails: GeometryFailure when a fold stays.
+/// it folded (at most `mendings` times; counted in `mended`). The cells of every face it
+/// changed are marked in `changed_cells`. `checker` is left holding the result or reset.
+/// Fails: GeometryFailure when a fold stays.
 Result<TriMesh> remesh_without_folds(const TriMesh& mesh, const std::vector<int32_t>& faces, const GridSpec& spec,
                                      const std::vector<CellIndex>& cells, double target_edge, int iterations,
                                      int mendings, bool every, std::unique_ptr<cgal::SurfaceChecker>& checker,
-                                     int64_t& mended, std::vector<uint8_t>& mended_cells);
+                                     int64_t& mended, std::vector<uint8_t>& changed_cells);
 
 }  // namespace interlock::detail

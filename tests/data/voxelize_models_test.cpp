@@ -76,6 +76,19 @@ void expect_a_sound_deformation(const PipelineResult& p) {
   EXPECT_NEAR(signed_volume(p.model), p.input.volume_mm3, 0.02 * p.input.volume_mm3);
 }
 
+/// The error of `o`'s deformation, run by itself on the grid the pipeline chose (no
+/// fallback); a success is a test failure (the case no longer folds: another CGAL?).
+Error deformation_failure(const PipelineResult& p, const PipelineOptions& o) {
+  auto grid = choose_grid(p.input_mesh, o.grid);
+  if (!grid) return grid.error();
+  auto d = deform_fragments(p.input_mesh, grid.value().grid, o.deform, o.grid.sample);
+  if (d) {
+    ADD_FAILURE() << "the deformation no longer fails on this grid (another CGAL?): choose another seed";
+    return Error{ErrorCode::Internal, "succeeded"};
+  }
+  return d.error();
+}
+
 TEST(TableRabbit, AFoldOfTheRemeshIsRemeshedAgain) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
@@ -102,11 +115,7 @@ TEST(TableRabbit, AnUnmendedFoldKeepsTheGridTheSeedChose) {
   EXPECT_EQ(p.deformation.folds_remeshed, 0);
   expect_a_sound_deformation(p);
   // The isotropic remesh on that grid does fail: the case is what it says.
-  auto grid = choose_grid(p.input_mesh, o.grid);
-  ASSERT_TRUE(grid);
-  auto folded = deform_fragments(p.input_mesh, grid.value().grid, o.deform, o.grid.sample);
-  ASSERT_FALSE(folded);
-  EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
+  EXPECT_EQ(deformation_failure(p, o).code, ErrorCode::GeometryFailure);
 }
 
 // Table 1's Max Planck at 200 mm, grid of 11, seed 21: the isotropic remesh, which
@@ -131,12 +140,9 @@ TEST(TableMaxPlanck, AFoldPastTheCellsAroundTheFixesIsFoundAndMended) {
   EXPECT_GE(p.deformation.folds_remeshed, 1);
   expect_a_sound_deformation(p);
   // The default deformation on that grid is what folds: the case is what it says.
-  auto grid = choose_grid(p.input_mesh, o.grid);
-  ASSERT_TRUE(grid);
-  auto folded = deform_fragments(p.input_mesh, grid.value().grid, o.deform, o.grid.sample);
-  ASSERT_FALSE(folded) << "the isotropic remesh no longer folds here (another CGAL?): choose another seed";
-  EXPECT_EQ(folded.error().code, ErrorCode::GeometryFailure);
-  EXPECT_EQ(folded.error().message, kDeformationFolded);
+  const Error e = deformation_failure(p, o);
+  EXPECT_EQ(e.code, ErrorCode::GeometryFailure);
+  EXPECT_EQ(e.message, kDeformationFolded);
 }
 
 INSTANTIATE_TEST_SUITE_P(Table1, TableModels, ::testing::ValuesIn(kTable), [](const auto& param_info) {
