@@ -10,6 +10,7 @@ function(interlock_bench_tool name src)
 endfunction()
 
 interlock_bench_tool(interlock_table2 table2.cpp)
+target_include_directories(interlock_table2 PRIVATE ${PROJECT_SOURCE_DIR}/src)  # cgal/surface_ops.h: the deviation
 
 add_executable(interlock_bench voxelize_bench.cpp interlock_bench.cpp)
 target_link_libraries(interlock_bench PRIVATE interlock_core benchmark::benchmark)
