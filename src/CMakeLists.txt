@@ -52,6 +52,7 @@ add_library(interlock_core STATIC
   stages/render_preview.cpp
   stages/attach_boundary.cpp
   stages/attach_room.cpp
+  stages/attach_move_blockers.cpp
   stages/refine_seams.cpp
   stages/deform_fragments.cpp
   stages/deform_remesh.cpp

@@ -216,23 +216,59 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       AttachOptions normal = attach;
       normal.weak_fallback = false;
       AttachReport report = attach_boundary_voxels(parts.layout, r.voxels, r.classes, normal);
-      for (int pass = 0; pass < 3 && limited && !report.ok() && int64_t(report.unattached.size()) <= kRoomRepairVoxels; ++pass) {
-        auto whole_parts = [&](const PartLayout& l) {
-          for (int p = 1; p <= l.part_count; ++p)
-            if (material_pieces(l, r.voxels, PartId(p)) != 1) return false;
-          return true;
-        };
+      auto whole_parts = [&](const PartLayout& l) {
+        for (int p = 1; p <= l.part_count; ++p)
+          if (material_pieces(l, r.voxels, PartId(p)) != 1) return false;
+        return true;
+      };
+      // Room made for what is left (with at most kRoomRepairVoxels left), the attachment
+      // again after it: the voxels placed.
+      auto make_room = [&]() -> int64_t {
+        if (!limited || report.ok() || int64_t(report.unattached.size()) > kRoomRepairVoxels) return 0;
         const int64_t placed = make_room_for_unattached(parts.layout, report.unattached, r.material, options.build_volume_mm,
                                                         extract.group_size, kRoomCells, whole_parts);
-        if (placed == 0) break;
+        if (placed == 0) return 0;
         report.attached += placed;
         report.room_made += placed;
         add_attach_report(report, attach_boundary_voxels(parts.layout, r.voxels, r.classes, normal));
+        return placed;
+      };
+      for (int pass = 0; pass < 3; ++pass)
+        if (make_room() == 0) break;
+      // What the set leaves so far (with the weak faces, as below) marks the crowded cells
+      // for the later margin-0 sets, as it did before the repair that follows: the later sets
+      // search as they did without it, and a seed that found parts still does, at the same
+      // set or an earlier one. (Noted after that repair, the pumpkin at 300 mm into the
+      // MINI, seed 2, lost its split: the later sets searched elsewhere.)
+      std::vector<CellIndex> crowded_left = report.unattached;
+      if (!report.ok() && attach.weak_fallback) {
+        PartLayout weak_too = parts.layout;
+        crowded_left = attach_boundary_voxels(weak_too, r.voxels, r.classes, attach).unattached;
+      }
+      // Then the voxels in a leftover's way (in its sweeps, or outside its part's window)
+      // move to other parts (move_blockers_for_unattached), room-making again after each
+      // pass that placed some: most sets that leave a voxel or two leave it so (Table 1's
+      // Buddha head and Rabbit, README).
+      if (!report.ok()) {
+        VerifyOptions moved_verify;
+        moved_verify.group_size = extract.group_size;
+        if (limited) {
+          moved_verify.build_volume_mm = options.build_volume_mm;
+          moved_verify.material = &r.material;
+        }
+        for (int pass = 0; pass < 3 && !report.ok(); ++pass) {
+          const int64_t fewer = move_blockers_for_unattached(parts.layout, r.voxels, r.classes, normal, moved_verify,
+                                                             kMovedForUnattached, report.unattached, whole_parts);
+          if (fewer == 0) break;
+          report.attached += fewer;
+          report.unblocked += fewer;
+          make_room();
+        }
       }
       if (!report.ok() && attach.weak_fallback)
         add_attach_report(report, attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach));
       ++made;
-      if (round == 0) note_crowded(initial, report.unattached);
+      if (round == 0) note_crowded(initial, crowded_left);
       reach_made_sets = reach_made_sets || round < 0;
       if (!have || worse(r.attach, report)) {
         r.boundary_margin_voxels = margin;

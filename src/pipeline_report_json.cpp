@@ -76,6 +76,7 @@ nlohmann::ordered_json parts_object(const PipelineResult& r) {
             {"as_planned", r.attach.by_owner},
             {"in_sweep", r.attach.forced},
             {"room_made", r.attach.room_made},
+            {"placed_by_moving_others", r.attach.unblocked},
             {"unattached", r.attach.unattached.size()},
             {"rejected",
              {{"weak_connection", rej.weak_connection},

@@ -32,6 +32,7 @@ add_executable(interlock_unit_tests
   unit/gather_base_test.cpp
   unit/move_check_test.cpp
   unit/attach_room_test.cpp
+  unit/attach_move_blockers_test.cpp
   unit/attach_boundary_test.cpp
   unit/refine_seams_test.cpp
   unit/part_solids_test.cpp

@@ -30,6 +30,8 @@
 
 namespace interlock {
 
+struct VerifyOptions;
+
 struct AttachOptions {
   std::array<int, 3> build_volume{0, 0, 0};  ///< per part, in voxels, any axis order; 0 = none
   /// With both set, a part fits when its material does (material_boxes.h), not its voxels.
@@ -60,6 +62,7 @@ struct AttachReport {
   int64_t by_owner = 0;  ///< attached to the part planned for them (AttachOptions::owner)
   int64_t weak = 0;      ///< attached over a weak connection (the fallback)
   int64_t room_made = 0; ///< placed after a neighbouring part made room (make_room_for_unattached)
+  int64_t unblocked = 0; ///< net placed by moving the voxels in their way (move_blockers_for_unattached)
   std::vector<CellIndex> unattached;  ///< empty on success
   AttachRejections rejected;
   bool ok() const { return unattached.empty(); }
@@ -77,5 +80,19 @@ AttachReport attach_boundary_voxels(PartLayout& layout, const VoxelGrid& grid, c
 int64_t make_room_for_unattached(PartLayout& layout, std::vector<CellIndex>& left, const std::vector<MaterialBox>& material,
                                  const std::array<double, 3>& build_volume_mm, int group_size, int64_t max_cells,
                                  const std::function<bool(const PartLayout&)>& accept = {});
+
+
+/// Voxels the attachment left (`left`, label 0) because other voxels stand in their way:
+/// for each neighbouring part k (over a normal or strong face), the voxels of later parts
+/// ahead of the voxel along k's direction, of earlier parts behind it along theirs, and,
+/// with `verify`'s build volume and material, k's cells outside the best fitting window
+/// that holds the voxel. At most `max_moved` of them, internal or not, are taken off their
+/// parts (with what hung on them only), the voxel joins k, and the attachment (`attach`)
+/// places them again. Kept only when fewer voxels are left and the exact verifier
+/// (`verify`) and `accept` pass. Returns how many fewer are left; `left` is what remains.
+int64_t move_blockers_for_unattached(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes,
+                                     const AttachOptions& attach, const VerifyOptions& verify, int max_moved,
+                                     std::vector<CellIndex>& left,
+                                     const std::function<bool(const PartLayout&)>& accept = {});
 
 }  // namespace interlock

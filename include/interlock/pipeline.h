@@ -322,6 +322,10 @@ constexpr int64_t kRoomVoxels = 40;
 /// Bunny and the Buddha head the same counted medians. 60 cells added nothing to 30.
 constexpr int64_t kRoomRepairVoxels = 80;
 constexpr int64_t kRoomCells = 30;
+/// A leftover voxel is placed by moving the voxels in its way only when at most this many
+/// are (move_blockers_for_unattached). Table 1, seeds 1-24, counted search summed: 6 moved
+/// voxels Buddha head 89.8 -> 67.3 s, 30 -> 40.0 s, 100 the same as 30.
+constexpr int kMovedForUnattached = 30;
 /// Peak resident set size of this process so far, KiB (0 where unknown).
 int64_t peak_rss_kib();
 

@@ -134,6 +134,7 @@ void print_parts(std::ostream& out, const PipelineResult& r) {
     out << "parts        " << layout.part_count << " interlocking parts (" << (r.verification.ok ? "verified" : "NOT verified")
         << "), largest/smallest " << fixed(size_ratio(layout)) << "; " << attached_phrase(r.attach)
         << (r.attach.room_made > 0 ? " (" + std::to_string(r.attach.room_made) + " where a neighbouring part made room)" : std::string())
+        << (r.attach.unblocked > 0 ? " (" + std::to_string(r.attach.unblocked) + " after voxels in their way moved)" : std::string())
         << (r.attach_tries > 1 ? " (parts made " + std::to_string(r.attach_tries) + " times)" : std::string()) << "\n";
     out << "seams        saliency score " << fixed(r.seams.score_before) << " -> " << fixed(r.seams.score_after) << " ("
         << r.seams.moves << " voxels moved)\n";

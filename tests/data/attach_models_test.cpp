@@ -40,12 +40,15 @@ TEST_P(AttachModels, TenSeedsAttachEveryVoxelAndVerify) {
     EXPECT_EQ(r.attach.attached + std::count_if(r.initial_layout.labels.begin(), r.initial_layout.labels.end(),
                                                 [](PartId l) { return l > 0; }),
               r.after_deformation.total);
-    // Every non-empty voxel is in a part; the internal parts kept their cells.
+    // Every non-empty voxel is in a part; the internal parts kept their cells unless a
+    // repair moved voxels in a leftover's way (move_blockers_for_unattached).
+    int64_t moved = 0;
     for (size_t c = 0; c < r.classes.roles.size(); ++c) {
       ASSERT_EQ(r.parts.layout.labels[c] > 0, r.classes.roles[c] != CellRole::Outside) << "cell " << c;
-      if (r.initial_layout.labels[c] > 0) {
-        ASSERT_EQ(r.parts.layout.labels[c], r.initial_layout.labels[c]);
-      }
+      moved += r.initial_layout.labels[c] > 0 && r.parts.layout.labels[c] != r.initial_layout.labels[c];
+    }
+    if (r.attach.unblocked == 0 && r.attach.room_made == 0) {
+      EXPECT_EQ(moved, 0) << "seed " << seed;
     }
     // Seams: the score never rises, and falls on the three models the issue names.
     EXPECT_LE(r.seams.score_after, r.seams.score_before + 1e-9);
@@ -159,13 +162,13 @@ TEST(PartRounds, AFirstSetThatAttachesEverythingEndsTheRounds) {
 }
 
 // The first sets share their budget: on this seed (grid and parts) Bimba's first set
-// leaves boundary voxels over and the second attaches every one (the reach round, before
-// the first sets, found parts only after 2.2 s counted).
+// leaves boundary voxels over and the second attaches every one. (Seed 2 did so until the
+// voxels in a leftover's way could move: its first set now attaches everything.)
 TEST(PartRounds, TheFirstSetsGoOnUntilOneAttachesEverything) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  const PipelineResult grid = table1_grid(dir + "/models/bimba.obj", 11, 8, 127, 2);
-  const RoundRun run = make_parts_with_seed(grid, 8, 127, 2);
+  const PipelineResult grid = table1_grid(dir + "/models/bimba.obj", 11, 8, 127, 4);
+  const RoundRun run = make_parts_with_seed(grid, 8, 127, 4);
   ASSERT_TRUE(run.status) << run.status.error().message;
   EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::FirstSet));
   EXPECT_EQ(run.result.attach_tries, 2);
@@ -211,12 +214,13 @@ TEST(PartRounds, TheMarginZeroRoundLeavesRoomWhereEarlierSetsLeftVoxels) {
 }
 
 // Where it is tight, first sets that leave voxels unattached do not end the rounds: the
-// Buddha head's on this seed leave voxels over, the reach round after them places every one.
+// Buddha head's on this seed (grid and parts) leave voxels over, the reach round after them
+// places every one. (Seed 1 did so until the voxels in a leftover's way could move.)
 TEST(PartRounds, AFirstSetThatLeavesVoxelsOverIsFollowedByTheReachRound) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  const PipelineResult grid = table1_grid(dir + "/models/buddha_head.obj", 16, 20, 116);
-  const RoundRun run = make_parts_with_seed(grid, 20, 116, 1);
+  const PipelineResult grid = table1_grid(dir + "/models/buddha_head.obj", 16, 20, 116, 3);
+  const RoundRun run = make_parts_with_seed(grid, 20, 116, 3);
   ASSERT_TRUE(run.status) << run.status.error().message;
   EXPECT_EQ(int(run.result.search_round), int(PipelineResult::SearchRound::Reach));
   EXPECT_TRUE(run.result.attach.ok());

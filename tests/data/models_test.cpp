@@ -259,7 +259,8 @@ TEST(SharedModels, AutomaticCountClimbsAndBisectsInATightVolume) {
       EXPECT_LE(part["bbox_mm"][1][a].get<double>() - part["bbox_mm"][0][a].get<double>(), 170.0);
 }
 
-/// A shared model (by file name) at 300 mm into the MINI with no other option, written to
+/// A shared model (by file name) at 300 mm into the MINI with no other option but `seed`
+/// (0: the default), written to
 /// d/out: the run's output and its assembly.json. Skips without ../shared/data and under a
 /// sanitizer (75 s of counted search: 15 min under ASan; the release run has it); the
 /// assembly stays null when skipped or failed (the failure reported here). Every run
@@ -269,12 +270,14 @@ struct MiniRun {
   test::CommandResult run;
   nlohmann::json assembly;
 };
-void split_into_the_mini(const std::string& model, MiniRun& m) {
+void split_into_the_mini(const std::string& model, MiniRun& m, int seed = 0) {
   test::TempDir& d = m.d;
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
   if (test::under_sanitizer()) GTEST_SKIP() << "75 s of counted search: the release run has it (15 min under ASan)";
-  m.run = test::run_interlock({dir + "/models/" + model, "--longest", "300", "--printer", "mini", "-o", d.file("out")});
+  std::vector<std::string> args{dir + "/models/" + model, "--longest", "300", "--printer", "mini", "-o", d.file("out")};
+  if (seed > 0) args.insert(args.end(), {"--seed", std::to_string(seed)});
+  m.run = test::run_interlock(args);
   ASSERT_EQ(m.run.exit_code, 0) << m.run.err;
   EXPECT_NE(m.run.out.find("(ok, again)"), std::string::npos) << m.run.out;
   std::ifstream in(d.file("out/assembly.json"));
@@ -303,13 +306,14 @@ void expect_parts_fit_and_verify(const nlohmann::json& j, size_t parts, test::Te
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
 }
 
-// The pumpkin at 300 mm into the MINI with no option (issue 9): no grid's counts fit in
-// their shares; its 27 parts at resolution 12 left one boundary voxel, and the fifth of the
-// time held back for that closest attempt splits it. Without the second try the run ends
-// with exit 3.
+// The pumpkin at 300 mm into the MINI with no option but seed 4 (issue 9): no grid's counts
+// fit in their shares; its 27 parts at resolution 12 left three boundary voxels, and the
+// fifth of the time held back for that closest attempt splits it. Without the second try
+// the run ends with exit 3. (The default seed showed this, 27 parts leaving one voxel,
+// until the voxels in a leftover's way could move: its 27 parts now split at once.)
 TEST(SharedModels, TheClosestAttemptIsTriedAgainWithTheTimeHeldBack) {
   MiniRun m;
-  split_into_the_mini("pumpkin.obj", m);
+  split_into_the_mini("pumpkin.obj", m, 4);
   if (m.assembly.is_null()) return;  // skipped, or failed above
   const auto& tried = m.assembly["part_count"]["tried"];
   const auto& last = tried.back();

@@ -219,10 +219,11 @@ TEST(EndToEndDeterminism, SameSeedGivesByteIdenticalFolders) {
     EXPECT_TRUE(test::read_file(tmp.file("a/" + n)) == test::read_file(tmp.file("b/" + n))) << n << " differs";
 }
 
-// Table 1's rabbit (200 mm, grid 16, 16 parts in 89 mm), seed 6: the first parts found cut
-// part 5 into its piece and a crumb of 0.41 mm^3 (0.0002 voxel volumes), a bump of the
+// Table 1's rabbit (200 mm, grid 16, 16 parts in 89 mm), seed 7: the parts found cut one
+// part into its piece and a crumb of 0.75 mm^3 (0.0004 voxel volumes), a bump of the
 // surface between the sample points. The crumb is dropped and reported; the parts are not
-// made again (under a 1e-5 voxel threshold they were, and the run then found none).
+// made again (under a 1e-5 voxel threshold they were: seed 6, which showed it until the
+// voxels in a leftover's way could move, then found none).
 TEST(EndToEndCrumbs, ACrumbTheSamplingCannotSeeIsDroppedNotAReasonToMakeThePartsAgain) {
   const std::string dir = test::shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
@@ -230,7 +231,7 @@ TEST(EndToEndCrumbs, ACrumbTheSamplingCannotSeeIsDroppedNotAReasonToMakeTheParts
   p.input = dir + "/models/rabbit.off";
   p.load.scale = test::scale_to_longest(p.input, 200);
   p.grid.resolution = 16;
-  p.grid.seed = 6;
+  p.grid.seed = 7;
   p.extraction.parts = 16;
   p.build_volume_mm = {89, 89, 89};
   auto run = run_pipeline(p);
