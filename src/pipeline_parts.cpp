@@ -240,10 +240,13 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
       // search as they did without it, and a seed that found parts still does, at the same
       // set or an earlier one. (Noted after that repair, the pumpkin at 300 mm into the
       // MINI, seed 2, lost its split: the later sets searched elsewhere.)
+      // Where the repair then places nothing, that weak pass is the set's own (below).
       std::vector<CellIndex> crowded_left = report.unattached;
+      std::optional<std::pair<PartLayout, AttachReport>> weak_pass;
       if (!report.ok() && attach.weak_fallback) {
-        PartLayout weak_too = parts.layout;
-        crowded_left = attach_boundary_voxels(weak_too, r.voxels, r.classes, attach).unattached;
+        weak_pass.emplace(parts.layout, AttachReport{});
+        weak_pass->second = attach_boundary_voxels(weak_pass->first, r.voxels, r.classes, attach);
+        crowded_left = weak_pass->second.unattached;
       }
       // Then the voxels in a leftover's way (in its sweeps, or outside its part's window)
       // move to other parts (move_blockers_for_unattached), room-making again after each
@@ -265,8 +268,12 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
           make_room();
         }
       }
-      if (!report.ok() && attach.weak_fallback)
+      if (!report.ok() && weak_pass && report.unblocked == 0) {  // the layout is the one weak_pass started from
+        parts.layout = std::move(weak_pass->first);
+        add_attach_report(report, weak_pass->second);
+      } else if (!report.ok() && attach.weak_fallback) {
         add_attach_report(report, attach_boundary_voxels(parts.layout, r.voxels, r.classes, attach));
+      }
       ++made;
       if (round == 0) note_crowded(initial, crowded_left);
       reach_made_sets = reach_made_sets || round < 0;

@@ -88,8 +88,9 @@ int64_t make_room_for_unattached(PartLayout& layout, std::vector<CellIndex>& lef
 /// with `verify`'s build volume and material, k's cells outside the best fitting window
 /// that holds the voxel. At most `max_moved` of them, internal or not, are taken off their
 /// parts (with what hung on them only), the voxel joins k, and the attachment (`attach`)
-/// places them again. Kept only when fewer voxels are left and the exact verifier
-/// (`verify`) and `accept` pass. Returns how many fewer are left; `left` is what remains.
+/// places them again. Kept only when fewer voxels are left, none of them internal, and the
+/// exact verifier (`verify`) and `accept` pass. Returns how many fewer are left; `left` is
+/// what remains.
 int64_t move_blockers_for_unattached(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes,
                                      const AttachOptions& attach, const VerifyOptions& verify, int max_moved,
                                      std::vector<CellIndex>& left,

@@ -40,13 +40,11 @@ bool outside_window(const PartLayout& layout, CellIndex v, PartId k, const std::
     }
   if (fits_build_volume(box, limit)) return true;
   mask[size_t(v)] = 1;
-  for (const detail::CellWindow& w : detail::fitting_windows(layout.dims, mask, material, limit, 1e-3)) {
-    if (!w.contains(layout.dims, v)) continue;
-    for (CellIndex c = 0; c < CellIndex(mask.size()); ++c)
-      if (layout.labels[size_t(c)] == k && !w.contains(layout.dims, c)) out.push_back(c);
-    return true;
-  }
-  return false;
+  detail::CellWindow w;
+  if (!detail::best_fitting_window(layout.dims, mask, material, limit, 1e-3, v, w)) return false;
+  for (CellIndex c = 0; c < CellIndex(mask.size()); ++c)
+    if (layout.labels[size_t(c)] == k && !w.contains(layout.dims, c)) out.push_back(c);
+  return true;
 }
 
 /// Voxels of part p no longer joined to its internal voxels over normal or strong faces

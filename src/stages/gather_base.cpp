@@ -133,6 +133,13 @@ std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const st
   return all;
 }
 
+bool best_fitting_window(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                         const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit, double slack,
+                         CellIndex keep, CellWindow& out) {
+  return first_fitting_window(
+      dims, mask, boxes, limit, slack, [&](const CellWindow& v) { return keep < 0 || v.contains(dims, keep); }, out);
+}
+
 int greedy_window_cover(const std::array<int, 3>& dims, std::vector<uint8_t> mask, const std::vector<MaterialBox>& boxes,
                         const std::array<double, 3>& limit, double slack, int at_most) {
   int windows = 0;
@@ -245,9 +252,7 @@ bool gather_base(PartLayout& layout, PartId base, const std::vector<MaterialBox>
   for (int64_t c = 0; c < cells; ++c) in_base[size_t(c)] = layout.labels[size_t(c)] == base;
   // The first of fitting_windows' order (that holds `keep`), without sorting them all.
   CellWindow w;
-  const bool found = first_fitting_window(
-      layout.dims, in_base, boxes, limits.limit, limits.slack,
-      [&](const CellWindow& v) { return keep < 0 || v.contains(layout.dims, keep); }, w);
+  const bool found = best_fitting_window(layout.dims, in_base, boxes, limits.limit, limits.slack, keep, w);
   // The window scan: prefix sums and six axis orders over the grid, about half a unit per
   // cell (as greedy_window_cover's windows).
   if (limits.clock) limits.clock->add(cells / 2);

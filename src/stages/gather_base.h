@@ -27,6 +27,12 @@ std::vector<CellWindow> fitting_windows(const std::array<int, 3>& dims, const st
                                         const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit,
                                         double slack);
 
+/// The first window of fitting_windows' order that holds the cell `keep` (any window when
+/// `keep` < 0), without sorting them all; false when there is none.
+bool best_fitting_window(const std::array<int, 3>& dims, const std::vector<uint8_t>& mask,
+                         const std::vector<MaterialBox>& boxes, const std::array<double, 3>& limit, double slack,
+                         CellIndex keep, CellWindow& out);
+
 /// A greedy cover of `mask`'s cells by fitting windows, the one with most cells first:
 /// how many windows it takes, stopping at `at_most` + 1. Each window costs a scan of the
 /// grid (the caller counts it).
