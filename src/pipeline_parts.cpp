@@ -260,8 +260,9 @@ Status make_parts(PipelineResult& r, const PipelineOptions& options, const std::
           moved_verify.material = &r.material;
         }
         for (int pass = 0; pass < 3 && !report.ok(); ++pass) {
-          const int64_t fewer = move_blockers_for_unattached(parts.layout, r.voxels, r.classes, normal, moved_verify,
-                                                             kMovedForUnattached, report.unattached, whole_parts);
+          const int64_t fewer =
+              move_blockers_for_unattached(parts.layout, r.voxels, r.classes, normal, moved_verify, kMovedForUnattached,
+                                           kSidewaysMoves, report.unattached, whole_parts);
           if (fewer == 0) break;
           report.attached += fewer;
           report.unblocked += fewer;

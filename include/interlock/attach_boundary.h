@@ -89,11 +89,14 @@ int64_t make_room_for_unattached(PartLayout& layout, std::vector<CellIndex>& lef
 /// that holds the voxel. At most `max_moved` of them, internal or not, are taken off their
 /// parts (with what hung on them only), the voxel joins k, and the attachment (`attach`)
 /// places them again. Kept only when fewer voxels are left, none of them internal, and the
-/// exact verifier (`verify`) and `accept` pass. Returns how many fewer are left; `left` is
-/// what remains.
+/// exact verifier (`verify`) and `accept` pass. Where no such move is left, up to
+/// `sideways` times a move that leaves as many, but other voxels than at any step before
+/// (what it moved may be what blocked another), then such moves again; kept only when they
+/// end with fewer left than before it. Returns how many fewer are left; `left` is what
+/// remains. When none fewer are, the layout and `left` are as they were.
 int64_t move_blockers_for_unattached(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes,
                                      const AttachOptions& attach, const VerifyOptions& verify, int max_moved,
-                                     std::vector<CellIndex>& left,
+                                     int sideways, std::vector<CellIndex>& left,
                                      const std::function<bool(const PartLayout&)>& accept = {});
 
 }  // namespace interlock

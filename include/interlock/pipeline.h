@@ -326,6 +326,12 @@ constexpr int64_t kRoomCells = 30;
 /// are (move_blockers_for_unattached). Table 1, seeds 1-24, counted search summed: 6 moved
 /// voxels Buddha head 89.8 -> 67.3 s, 30 -> 40.0 s, 100 the same as 30.
 constexpr int kMovedForUnattached = 30;
+/// Where those moves are stuck, one may leave as many voxels as before but others
+/// (move_blockers_for_unattached's `sideways`), kept when the moves after it place more.
+/// Table 1, counted search summed: the Rabbit, seeds 1-24, 87.3 -> 69.1 s (seeds 1-48:
+/// 219.0 -> 200.8), the Duck 9.5 -> 9.2, the other four the same; 2 or 4 the same as 1.
+/// About a millisecond a run.
+constexpr int kSidewaysMoves = 1;
 /// Peak resident set size of this process so far, KiB (0 where unknown).
 int64_t peak_rss_kib();
 

@@ -1,7 +1,7 @@
 // attach_move_blockers.cpp — a voxel the attachment left because other voxels stand in its
 // way: those are taken off their parts, the voxel joins the part they kept it from, and the
-// attachment places them again; kept only when fewer voxels are left and the exact
-// verifier passes.
+// attachment places them again; kept only when fewer voxels are left (or, once in a
+// while, others that the next move may place) and the exact verifier passes.
 #include <algorithm>
 
 #include "interlock/attach_boundary.h"
@@ -69,26 +69,29 @@ void drop_cut_off(PartLayout& layout, const VoxelGrid& grid, PartId p) {
     if (layout.labels[c] == p && !reached[c]) layout.labels[c] = 0;
 }
 
+std::vector<CellIndex> sorted(std::vector<CellIndex> cells) {
+  std::sort(cells.begin(), cells.end());
+  return cells;
+}
+
 int64_t unlabelled(const PartLayout& layout, const VoxelClasses& classes) {
   int64_t n = 0;
   for (size_t c = 0; c < layout.labels.size(); ++c) n += layout.labels[c] == 0 && classes.roles[c] != CellRole::Outside;
   return n;
 }
 
-}  // namespace
-
-int64_t move_blockers_for_unattached(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes,
-                                     const AttachOptions& attach, const VerifyOptions& verify, int max_moved,
-                                     std::vector<CellIndex>& left, const std::function<bool(const PartLayout&)>& accept) {
-  const int64_t before = int64_t(left.size());
+/// One move: the first leftover and neighbouring part whose blockers, moved, leave fewer
+/// voxels (or, `sideways`, as many but a list not in `seen`) and pass the checks. False
+/// when no such move is left; the layout is then as it was.
+bool one_move(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes, const AttachOptions& attach,
+              const VerifyOptions& verify, int max_moved, bool sideways, std::vector<std::vector<CellIndex>>& seen,
+              std::vector<CellIndex>& left, const std::function<bool(const PartLayout&)>& accept) {
   const bool by_volume = verify.material && verify.material->size() == layout.labels.size() && verify.build_volume_mm[0] > 0;
   std::vector<CellIndex> moved;
   std::vector<PartId> touched;
-  for (size_t i = 0; i < left.size(); ++i) {
-    const CellIndex v = left[i];
+  for (const CellIndex v : left) {
     if (layout.labels[size_t(v)] != 0) continue;
-    bool done = false;
-    for (int e = 0; e < 6 && !done; ++e) {
+    for (int e = 0; e < 6; ++e) {
       const CellIndex q = layout.neighbour(v, e);
       const PartId k = q >= 0 ? layout.labels[size_t(q)] : PartId(0);
       if (k == 0 || connection_of(face_contact(grid, v, e, q)) < Connection::Normal) continue;
@@ -112,15 +115,45 @@ int64_t move_blockers_for_unattached(PartLayout& layout, const VoxelGrid& grid, 
       AttachReport again = attach_boundary_voxels(layout, grid, classes, attach);
       const bool internal_left =
           std::any_of(moved.begin(), moved.end(), [&](CellIndex c) { return layout.solid[size_t(c)] && layout.labels[size_t(c)] == 0; });
-      if (!internal_left && int64_t(again.unattached.size()) < left_before && verify_interlocking(layout, verify).ok &&
-          (!accept || accept(layout))) {
-        done = true;
+      const int64_t now = int64_t(again.unattached.size());
+      std::vector<CellIndex> now_left = sorted(again.unattached);
+      const bool wanted = sideways ? now == left_before && std::find(seen.begin(), seen.end(), now_left) == seen.end()
+                                   : now < left_before;
+      if (!internal_left && wanted && verify_interlocking(layout, verify).ok && (!accept || accept(layout))) {
+        seen.push_back(std::move(now_left));
         left = std::move(again.unattached);
-        i = size_t(-1);  // another list: from its start again
-      } else {
-        layout.labels = saved;
+        return true;  // `left` is another list now: the loop over it ends here
       }
+      layout.labels = saved;
     }
+  }
+  return false;
+}
+
+}  // namespace
+
+int64_t move_blockers_for_unattached(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& classes,
+                                     const AttachOptions& attach, const VerifyOptions& verify, int max_moved, int sideways,
+                                     std::vector<CellIndex>& left, const std::function<bool(const PartLayout&)>& accept) {
+  const int64_t before = int64_t(left.size());
+  std::vector<std::vector<CellIndex>> seen{sorted(left)};  // the leftover lists met, never met again
+  auto fewer_moves = [&] {
+    while (one_move(layout, grid, classes, attach, verify, max_moved, false, seen, left, accept)) {
+    }
+  };
+  fewer_moves();
+  // Stuck: a sideways move, then moves that leave fewer again, kept only when they end
+  // below where it was stuck (else back to that, and the next sideways move, if any, is
+  // another: its list is in `seen`). Sideways moves taken whenever one came up, before the
+  // plain moves were stuck, left more on 7 of the unit test's cube seeds 1-60 (fewer on 11).
+  for (int s = 0; s < sideways && !left.empty(); ++s) {
+    const std::vector<PartId> stuck_labels = layout.labels;
+    const std::vector<CellIndex> stuck_left = left;
+    if (!one_move(layout, grid, classes, attach, verify, max_moved, true, seen, left, accept)) break;
+    fewer_moves();
+    if (left.size() < stuck_left.size()) continue;
+    layout.labels = stuck_labels;
+    left = stuck_left;
   }
   return before - int64_t(left.size());
 }

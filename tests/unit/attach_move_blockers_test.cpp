@@ -60,7 +60,9 @@ int64_t unlabelled(const ShellScene& s) {
 // Without a build volume, and with one the cube fits but not every part with its shell
 // voxels (each cell's material its unit box, in mm): then a part's cells outside its window
 // are among what moves.
-void placed_voxels_verify(double volume, uint64_t seeds, int& with_leftovers, int& fewer) {
+// `left_after`: per seed that left voxels, how many the moves leave.
+void placed_voxels_verify(double volume, uint64_t seeds, int sideways, int& with_leftovers, int& fewer,
+                          std::vector<int64_t>* left_after = nullptr) {
   AttachOptions attach;
   attach.weak_fallback = false;
   std::vector<MaterialBox> boxes;
@@ -85,7 +87,8 @@ void placed_voxels_verify(double volume, uint64_t seeds, int& with_leftovers, in
     ASSERT_TRUE(verify_interlocking(s.layout, verify).ok) << "seed " << seed;
     const PartLayout before = s.layout;
     std::vector<CellIndex> left = report.unattached;
-    const int64_t n = move_blockers_for_unattached(s.layout, s.grid, s.classes, attach, verify, 30, left);
+    const int64_t n = move_blockers_for_unattached(s.layout, s.grid, s.classes, attach, verify, 30, sideways, left);
+    if (left_after) left_after->push_back(int64_t(left.size()));
     // What it says is left is what is left, and never more than before.
     EXPECT_EQ(int64_t(left.size()), unlabelled(s)) << "seed " << seed;
     EXPECT_EQ(n, int64_t(report.unattached.size()) - int64_t(left.size()));
@@ -105,7 +108,7 @@ void placed_voxels_verify(double volume, uint64_t seeds, int& with_leftovers, in
     ShellScene t = s;
     t.layout = before;
     std::vector<CellIndex> left2 = report.unattached;
-    EXPECT_EQ(move_blockers_for_unattached(t.layout, t.grid, t.classes, attach, verify, 30, left2,
+    EXPECT_EQ(move_blockers_for_unattached(t.layout, t.grid, t.classes, attach, verify, 30, sideways, left2,
                                            [](const PartLayout&) { return false; }),
               0);
     EXPECT_EQ(t.layout.labels, before.labels);
@@ -115,14 +118,44 @@ void placed_voxels_verify(double volume, uint64_t seeds, int& with_leftovers, in
 TEST(MoveBlockersForUnattached, PlacedVoxelsVerifyAndRefusalsChangeNothing) {
   // Seeds 1-40 without a volume leave voxels once (seed 29), which then all join.
   int with_leftovers = 0, fewer = 0;
-  placed_voxels_verify(0, 40, with_leftovers, fewer);
+  placed_voxels_verify(0, 40, 0, with_leftovers, fewer);
   EXPECT_EQ(with_leftovers, 1);
   EXPECT_EQ(fewer, 1);
   // With the volume every seed leaves some, and every one fewer after the moves.
   with_leftovers = fewer = 0;
-  placed_voxels_verify(5.5, 16, with_leftovers, fewer);
+  placed_voxels_verify(5.5, 16, 0, with_leftovers, fewer);
   EXPECT_EQ(with_leftovers, 16);
   EXPECT_EQ(fewer, 16);
+}
+
+// Sideways moves (as many left, but others) once the plain moves are stuck, kept only when
+// the moves after them end below that: never more left than without them, and on these
+// cubes (the volume, seeds 1-40) fewer on exactly four seeds (2, 37, 38, 39), where each
+// further sideways move allowed may place more. Every layout still verifies, and a
+// result with none fewer changes nothing (the checks inside placed_voxels_verify).
+TEST(MoveBlockersForUnattached, SidewaysMovesNeverLeaveMore) {
+  std::vector<std::vector<int64_t>> left(3);
+  for (int sideways : {0, 1, 4}) {
+    int with_leftovers = 0, fewer = 0;
+    placed_voxels_verify(5.5, 40, sideways, with_leftovers, fewer, &left[size_t(sideways == 4 ? 2 : sideways)]);
+    EXPECT_EQ(with_leftovers, 40);
+    EXPECT_EQ(fewer, 40);
+  }
+  ASSERT_EQ(left[0].size(), 40u);
+  ASSERT_EQ(left[1].size(), 40u);
+  ASSERT_EQ(left[2].size(), 40u);
+  std::vector<int> better;
+  int64_t sum[3] = {0, 0, 0};
+  for (size_t i = 0; i < 40; ++i) {
+    EXPECT_LE(left[1][i], left[0][i]) << "seed " << i + 1;
+    EXPECT_LE(left[2][i], left[1][i]) << "seed " << i + 1;
+    if (left[1][i] < left[0][i]) better.push_back(int(i + 1));
+    for (int k = 0; k < 3; ++k) sum[k] += left[size_t(k)][i];
+  }
+  EXPECT_EQ(better, (std::vector<int>{2, 37, 38, 39}));
+  EXPECT_EQ(sum[0], 398);
+  EXPECT_EQ(sum[1], 374);
+  EXPECT_EQ(sum[2], 365);
 }
 
 }  // namespace
