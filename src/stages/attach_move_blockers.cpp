@@ -89,6 +89,9 @@ bool one_move(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& cla
   const bool by_volume = verify.material && verify.material->size() == layout.labels.size() && verify.build_volume_mm[0] > 0;
   std::vector<CellIndex> moved;
   std::vector<PartId> touched;
+  // Every refused try puts the labels back, so what a try starts from is this.
+  const std::vector<PartId> saved = layout.labels;
+  const int64_t left_before = unlabelled(layout, classes);
   for (const CellIndex v : left) {
     if (layout.labels[size_t(v)] != 0) continue;
     for (int e = 0; e < 6; ++e) {
@@ -101,8 +104,6 @@ bool one_move(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& cla
       std::sort(moved.begin(), moved.end());
       moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
       if (moved.empty() || int(moved.size()) > max_moved) continue;  // nothing to move: not what left v
-      const std::vector<PartId> saved = layout.labels;
-      const int64_t left_before = unlabelled(layout, classes);
       touched.clear();
       for (CellIndex c : moved) {
         touched.push_back(layout.labels[size_t(c)]);
@@ -116,11 +117,12 @@ bool one_move(PartLayout& layout, const VoxelGrid& grid, const VoxelClasses& cla
       const bool internal_left =
           std::any_of(moved.begin(), moved.end(), [&](CellIndex c) { return layout.solid[size_t(c)] && layout.labels[size_t(c)] == 0; });
       const int64_t now = int64_t(again.unattached.size());
-      std::vector<CellIndex> now_left = sorted(again.unattached);
+      std::vector<CellIndex> now_left;
+      if (sideways && now == left_before) now_left = sorted(again.unattached);
       const bool wanted = sideways ? now == left_before && std::find(seen.begin(), seen.end(), now_left) == seen.end()
                                    : now < left_before;
       if (!internal_left && wanted && verify_interlocking(layout, verify).ok && (!accept || accept(layout))) {
-        seen.push_back(std::move(now_left));
+        seen.push_back(sideways ? std::move(now_left) : sorted(again.unattached));
         left = std::move(again.unattached);
         return true;  // `left` is another list now: the loop over it ends here
       }
